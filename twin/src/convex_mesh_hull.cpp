@@ -37,6 +37,8 @@ struct ConvexHullWorkspace::Buffers {
   std::vector<int> out_begin, out_corner, out_head, out_tri, out_prev, neighbour, fill;
   std::vector<int> group_of, members, queue, ids, index, stamp, order, chain;
   std::vector<Eigen::Vector2d> points2d;
+  Eigen::Vector3d u, w;   // the plane frame of the last collected group
+  Eigen::Vector2d lo, hi;  // the bounding box of its points2d
 };
 
 ConvexHullWorkspace::ConvexHullWorkspace() : buffers_(std::make_unique<Buffers>()) {}
@@ -80,7 +82,10 @@ class ConvexMeshHull {
     if (!convex()) return std::nullopt;
     ConvexHull hull;
     hull.volume = volume_;
+    ws_.stamp.assign(mesh_.vertices.size(), -1);
+    int groups = 0;
     forEachGroup([&](int seed, const Eigen::Vector3d& n, const std::vector<int>& members) {
+      collectVertices(n, members, groups++);
       HullFace face = faceOf(seed, n, members);
       if (face.vertices.size() >= 3) hull.faces.push_back(std::move(face));
     });
@@ -94,9 +99,8 @@ class ConvexMeshHull {
     if (!convex()) return std::nullopt;
     HullFaceSubset out;
     out.hull.volume = volume_;
-    std::vector<int>& stamp = ws_.stamp;
-    stamp.assign(mesh_.vertices.size(), -1);
-    std::vector<Eigen::Vector2d>& pts = ws_.points2d;
+    ws_.stamp.assign(mesh_.vertices.size(), -1);
+    const std::vector<Eigen::Vector2d>& pts = ws_.points2d;
     const double eps = collinearEps();
     // Rounding allowance of the box test (m), far above the error of the
     // plane coordinates at the scale of the mesh and the point.
@@ -104,25 +108,10 @@ class ConvexMeshHull {
     int faces = 0;   // faces of build() so far
     int groups = 0;  // groups so far: the stamp of the current one
     forEachGroup([&](int seed, const Eigen::Vector3d& n, const std::vector<int>& members) {
-      // The members' distinct vertices in the plane frame polygonOf uses.
-      const Eigen::Vector3d u = n.unitOrthogonal();
-      const Eigen::Vector3d w = n.cross(u);
-      pts.clear();
-      Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
-      Eigen::Vector2d hi = -lo;
-      for (int t : members) {
-        for (int k = 0; k < 3; ++k) {
-          const int v = corner(t, k);
-          if (stamp[static_cast<std::size_t>(v)] == groups) continue;
-          stamp[static_cast<std::size_t>(v)] = groups;
-          const Eigen::Vector2d p(u.dot(at(v)), w.dot(at(v)));
-          lo = lo.cwiseMin(p);
-          hi = hi.cwiseMax(p);
-          pts.push_back(p);
-        }
-      }
-      ++groups;
-      if (detail::boxMayHold(lo, hi, Eigen::Vector2d(u.dot(point), w.dot(point)), margin, slack)) {
+      collectVertices(n, members, groups++);
+      const Eigen::Vector2d& lo = ws_.lo;
+      const Eigen::Vector2d& hi = ws_.hi;
+      if (detail::boxMayHold(lo, hi, Eigen::Vector2d(ws_.u.dot(point), ws_.w.dot(point)), margin, slack)) {
         HullFace face = faceOf(seed, n, members);
         if (face.vertices.size() < 3) return;
         out.face_index.push_back(faces++);
@@ -274,7 +263,12 @@ class ConvexMeshHull {
         const Eigen::Vector3d weighted = area[t] * normal[t];
         mean += weighted;
       }
-      const Eigen::Vector3d w = mean.unitOrthogonal();
+      // Any non-zero vector normal to the mean serves: only the signs of w·x
+      // are used, so it is not normalized (a square root and a division per
+      // vertex, a tenth of the whole hull's time on a 10k-vertex mesh).
+      const Eigen::Vector3d w = std::abs(mean.z()) < std::max(std::abs(mean.x()), std::abs(mean.y()))
+                                    ? Eigen::Vector3d(-mean.y(), mean.x(), 0.0)
+                                    : Eigen::Vector3d(0.0, -mean.z(), mean.y());
       const Eigen::Vector3d& p = vertex[v];
       const double w_offset = w.dot(p);  // w·v
       int winding = 0;
@@ -364,7 +358,8 @@ class ConvexMeshHull {
     }
   }
 
-  // A group's face (its polygon may have fewer than 3 vertices, then no face).
+  // A group's face (its polygon may have fewer than 3 vertices, then no
+  // face), after collectVertices(n, members, ...).
   [[nodiscard]] HullFace faceOf(int seed, const Eigen::Vector3d& n, const std::vector<int>& members) const {
     HullFace face;
     const auto& tri = tris_[static_cast<std::size_t>(seed)];
@@ -374,7 +369,7 @@ class ConvexMeshHull {
       face.vertices.assign(tri.begin(), tri.end());
     } else {
       face.offset = supportAlong(n, members);
-      face.vertices = polygonOf(n, members);
+      face.vertices = polygonOfCollected();
     }
     return face;
   }
@@ -403,25 +398,46 @@ class ConvexMeshHull {
     return n.dot(at(best));
   }
 
-  // The members' vertices' 2D convex hull in the plane of n, counter-clockwise
-  // seen from outside, as hull vertex indices.
-  std::vector<int> polygonOf(const Eigen::Vector3d& n, const std::vector<int>& members) const {
+  // The distinct vertices of a group (first seen first, walking the members
+  // in order) into ws_.ids, their coordinates in the plane frame (u, w) =
+  // (n.unitOrthogonal(), n × u) into ws_.points2d, and those coordinates'
+  // bounding box into ws_.lo and ws_.hi. `group` must differ from every
+  // earlier call's since ws_.stamp was reset.
+  void collectVertices(const Eigen::Vector3d& n, const std::vector<int>& members, int group) const {
+    std::vector<int>& stamp = ws_.stamp;
     std::vector<int>& ids = ws_.ids;
-    ids.clear();
-    ids.reserve(3 * members.size());
-    for (int t : members) {
-      for (int k = 0; k < 3; ++k) ids.push_back(corner(t, k));
-    }
-    std::sort(ids.begin(), ids.end());
-    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-    const Eigen::Vector3d u = n.unitOrthogonal();
-    const Eigen::Vector3d w = n.cross(u);
     std::vector<Eigen::Vector2d>& pts = ws_.points2d;
+    ws_.u = n.unitOrthogonal();
+    ws_.w = n.cross(ws_.u);
+    const Eigen::Vector3d& u = ws_.u;
+    const Eigen::Vector3d& w = ws_.w;
+    ids.clear();
     pts.clear();
-    pts.reserve(ids.size());
-    for (int i : ids) pts.emplace_back(u.dot(at(i)), w.dot(at(i)));
+    Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector2d hi = -lo;
+    for (int t : members) {
+      for (int k = 0; k < 3; ++k) {
+        const int v = corner(t, k);
+        if (stamp[static_cast<std::size_t>(v)] == group) continue;
+        stamp[static_cast<std::size_t>(v)] = group;
+        const Eigen::Vector2d p(u.dot(at(v)), w.dot(at(v)));
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+        ids.push_back(v);
+        pts.push_back(p);
+      }
+    }
+    ws_.lo = lo;
+    ws_.hi = hi;
+  }
+
+  // The 2D convex hull of the vertices collectVertices gathered last,
+  // counter-clockwise seen from outside, as mesh vertex indices.
+  [[nodiscard]] std::vector<int> polygonOfCollected() const {
     std::vector<int> polygon;
-    for (int k : detail::convexHull2d(pts, collinearEps())) polygon.push_back(ids[static_cast<std::size_t>(k)]);
+    for (int k : detail::convexHull2d(ws_.points2d, collinearEps())) {
+      polygon.push_back(ws_.ids[static_cast<std::size_t>(k)]);
+    }
     return polygon;
   }
 
