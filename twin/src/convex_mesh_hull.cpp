@@ -84,10 +84,9 @@ class ConvexMeshHull {
     hull.volume = volume_;
     ws_.stamp.assign(mesh_.vertices.size(), -1);
     int groups = 0;
-    forEachGroup([&](int seed, const Eigen::Vector3d& n, const std::vector<int>& members) {
+    forEachGroup([&](int seed, const Eigen::Vector3d& n, const std::vector<int>& members, const Eigen::AlignedBox3d&) {
       collectVertices(n, members, groups++);
-      HullFace face = faceOf(seed, n, members);
-      if (face.vertices.size() >= 3) hull.faces.push_back(std::move(face));
+      hull.faces.push_back(faceOf(seed, n, members));
     });
     keepFaceVertices(hull);
     return hull;
@@ -100,29 +99,28 @@ class ConvexMeshHull {
     HullFaceSubset out;
     out.hull.volume = volume_;
     ws_.stamp.assign(mesh_.vertices.size(), -1);
-    const std::vector<Eigen::Vector2d>& pts = ws_.points2d;
-    const double eps = collinearEps();
     // Rounding allowance of the box test (m), far above the error of the
     // plane coordinates at the scale of the mesh and the point.
     const double slack = 1e-9 * (extent_ + magnitude_ + point.cwiseAbs().maxCoeff());
-    int faces = 0;   // faces of build() so far
-    int groups = 0;  // groups so far: the stamp of the current one
-    forEachGroup([&](int seed, const Eigen::Vector3d& n, const std::vector<int>& members) {
-      collectVertices(n, members, groups++);
-      const Eigen::Vector2d& lo = ws_.lo;
-      const Eigen::Vector2d& hi = ws_.hi;
-      if (detail::boxMayHold(lo, hi, Eigen::Vector2d(ws_.u.dot(point), ws_.w.dot(point)), margin, slack)) {
-        HullFace face = faceOf(seed, n, members);
-        if (face.vertices.size() < 3) return;
-        out.face_index.push_back(faces++);
-        out.hull.faces.push_back(std::move(face));
-        return;
-      }
-      // Not a candidate: only whether build() would keep it counts.
-      if (members.size() == 1 || detail::surelyPolygon(pts, lo, hi, eps) ||
-          detail::hull2dSize(pts, eps, ws_.order, ws_.chain) >= 3) {
-        ++faces;
-      }
+    int faces = 0;  // faces of build() so far: one per group
+    forEachGroup([&](int seed, const Eigen::Vector3d& n, const std::vector<int>& members,
+                     const Eigen::AlignedBox3d& box) {
+      const int index = faces++;
+      // First the plane-frame box of the members' bounding box, which holds
+      // their vertices' plane coordinates: most groups end here, without
+      // touching their vertices again.
+      const Eigen::Vector3d u = n.unitOrthogonal();
+      const Eigen::Vector3d w = n.cross(u);
+      const Eigen::Vector3d centre = box.center();
+      const Eigen::Vector3d half = 0.5 * box.sizes();
+      const Eigen::Vector2d c(u.dot(centre), w.dot(centre));
+      const Eigen::Vector2d r(u.cwiseAbs().dot(half), w.cwiseAbs().dot(half));
+      const Eigen::Vector2d q(u.dot(point), w.dot(point));
+      if (!detail::boxMayHold(c - r, c + r, q, margin, slack)) return;
+      collectVertices(n, members, index);
+      if (!detail::boxMayHold(ws_.lo, ws_.hi, q, margin, slack)) return;
+      out.face_index.push_back(index);
+      out.hull.faces.push_back(faceOf(seed, n, members));
     });
     keepFaceVertices(out.hull);
     return out;
@@ -311,8 +309,9 @@ class ConvexMeshHull {
 
   // Adjacent triangles merged while their normals stay within the angle
   // tolerance of the group's area-weighted plane and their vertices within
-  // the distance tolerance of it; calls on_group(seed, normal, members) for
-  // each group, seeds in triangle order, normal the group's unit normal.
+  // the distance tolerance of it; calls on_group(seed, normal, members, box)
+  // for each group, seeds in triangle order, normal the group's unit normal,
+  // box the bounding box of its members' vertices (object frame, m).
   template <class OnGroup>
   void forEachGroup(OnGroup&& on_group) const {
     std::vector<int>& group_of = ws_.group_of;
@@ -330,6 +329,8 @@ class ConvexMeshHull {
       double area = area_of[seed];
       Eigen::Vector3d n = normal[seed];
       double offset = area_offset / area;
+      Eigen::AlignedBox3d box;  // of the members' vertices
+      for (int j = 0; j < 3; ++j) box.extend(at(corner(static_cast<int>(seed), j)));
       members.assign(1, static_cast<int>(seed));
       queue.assign(1, static_cast<int>(seed));
       group_of[seed] = g;
@@ -344,6 +345,7 @@ class ConvexMeshHull {
           for (int j = 0; j < 3 && close; ++j) close = std::abs(n.dot(at(tris_[ti][j])) - offset) <= coplanar_distance_;
           if (!close) continue;
           group_of[ti] = g;
+          for (int j = 0; j < 3; ++j) box.extend(at(corner(t, j)));
           members.push_back(t);
           queue.push_back(t);
           area_normal += area_of[ti] * normal[ti];
@@ -353,13 +355,16 @@ class ConvexMeshHull {
           offset = area_offset / area;
         }
       }
-      on_group(static_cast<int>(seed), members.size() == 1 ? normal[seed] : n, members);
+      on_group(static_cast<int>(seed), members.size() == 1 ? normal[seed] : n, members, box);
       ++g;
     }
   }
 
-  // A group's face (its polygon may have fewer than 3 vertices, then no
-  // face), after collectVertices(n, members, ...).
+  // A group's face, after collectVertices(n, members, ...). A group whose
+  // vertices lie on one line within the collinearity tolerance (a sliver
+  // strip) keeps its seed triangle as its polygon, so that every group is a
+  // face and a face's index is its group's: facesAround can then skip the
+  // groups far from its point without building their polygons.
   [[nodiscard]] HullFace faceOf(int seed, const Eigen::Vector3d& n, const std::vector<int>& members) const {
     HullFace face;
     const auto& tri = tris_[static_cast<std::size_t>(seed)];
@@ -370,6 +375,7 @@ class ConvexMeshHull {
     } else {
       face.offset = supportAlong(n, members);
       face.vertices = polygonOfCollected();
+      if (face.vertices.size() < 3) face.vertices.assign(tri.begin(), tri.end());
     }
     return face;
   }
