@@ -59,6 +59,9 @@ constexpr double kConcavityRatio = 1e-6;
 // reliable normal.
 constexpr double kDegenerateAreaRatio = 1e-14;
 
+// An outward-wound mesh's triangles are read in place, as 3 ints each.
+static_assert(sizeof(Eigen::Vector3i) == 3 * sizeof(int));
+
 // The next and the previous corner of a triangle's corner k.
 constexpr std::array<int, 3> kNext{1, 2, 0};
 constexpr std::array<int, 3> kPrev{2, 0, 1};
@@ -128,7 +131,9 @@ class ConvexMeshHull {
 
  private:
   [[nodiscard]] const Eigen::Vector3d& at(int v) const { return mesh_.vertices[static_cast<std::size_t>(v)]; }
-  [[nodiscard]] int corner(int t, int k) const { return tris_[static_cast<std::size_t>(t)][k]; }
+  // Vertex k of triangle t, outward wound.
+  [[nodiscard]] int corner(int t, int k) const { return tri_data_[3 * static_cast<std::size_t>(t) + k]; }
+  [[nodiscard]] std::size_t triangleCount() const { return mesh_.triangles.size(); }
   // Collinearity threshold of the face polygons' 2D hulls (m²).
   [[nodiscard]] double collinearEps() const { return 1e-12 * extent_ * extent_; }
 
@@ -146,9 +151,10 @@ class ConvexMeshHull {
     // One pass: indices, doubled-area normals N = (b − a) × (c − a), and six
     // times the signed volume, Σ (a − o)·N (the divergence theorem).
     const std::size_t nt = mesh_.triangles.size();
-    tris_.resize(nt);
     normals_.resize(nt);
     areas_.resize(nt);
+    out_begin_.assign(static_cast<std::size_t>(nv) + 1, 0);
+    int* count = out_begin_.data() + 1;  // corners per vertex, shifted by one for buildStars
     const Eigen::Vector3d* vertex = mesh_.vertices.data();
     const Eigen::Vector3d& o = vertex[0];
     const double min_doubled_area = kDegenerateAreaRatio * extent_ * extent_;
@@ -161,7 +167,9 @@ class ConvexMeshHull {
           static_cast<unsigned>(tri[2]) >= unsigned_nv) {
         return false;
       }
-      tris_[t] = {tri[0], tri[1], tri[2]};
+      ++count[tri[0]];
+      ++count[tri[1]];
+      ++count[tri[2]];
       const Eigen::Vector3d& a = vertex[tri[0]];
       const Eigen::Vector3d N = (vertex[tri[1]] - a).cross(vertex[tri[2]] - a);
       const double doubled = N.norm();
@@ -173,8 +181,15 @@ class ConvexMeshHull {
     volume_ = std::abs(six_volume) / 6.0;
     if (volume_ <= detail::kFlatVolumeRatio * extent_ * extent_ * extent_) return false;
     if (six_volume < 0.0) {  // wound inward: turn every triangle over
-      for (auto& t : tris_) std::swap(t[1], t[2]);
+      tris_.resize(nt);
+      for (std::size_t t = 0; t < nt; ++t) {
+        const Eigen::Vector3i& tri = mesh_.triangles[t];
+        tris_[t] = {tri[0], tri[2], tri[1]};
+      }
+      tri_data_ = tris_.data()->data();
       for (auto& n : normals_) n = -n;
+    } else {
+      tri_data_ = mesh_.triangles.data()->data();  // already outward: no copy
     }
     return true;
   }
@@ -185,11 +200,9 @@ class ConvexMeshHull {
   // is unused (it may lie outside the surface).
   bool buildStars() {
     const std::size_t nv = mesh_.vertices.size();
-    const std::size_t nc = 3 * tris_.size();
-    out_begin_.assign(nv + 1, 0);
-    int* begin = out_begin_.data();
-    const int* corners = tris_.data()->data();  // corner c's vertex: corners[c]
-    for (std::size_t c = 0; c < nc; ++c) ++begin[corners[c] + 1];
+    const std::size_t nc = 3 * triangleCount();
+    int* begin = out_begin_.data();  // the corner counts, from orient()
+    const int* corners = tri_data_;  // corner c's vertex: corners[c]
     for (std::size_t v = 0; v < nv; ++v) {
       if (begin[v + 1] == 0) return false;
       begin[v + 1] += begin[v];
@@ -205,7 +218,7 @@ class ConvexMeshHull {
     std::vector<int>& fill_buffer = ws_.fill;
     fill_buffer.assign(out_begin_.begin(), out_begin_.end() - 1);
     int* fill = fill_buffer.data();
-    for (std::size_t t = 0; t < tris_.size(); ++t) {
+    for (std::size_t t = 0; t < triangleCount(); ++t) {
       const int* tri = corners + 3 * t;
       for (int k = 0; k < 3; ++k) {
         const int slot = fill[tri[k]]++;
@@ -239,7 +252,7 @@ class ConvexMeshHull {
   // w any unit vector normal to m.
   bool starsConvexAndLinked() {
     const std::size_t nv = mesh_.vertices.size();
-    const std::size_t nc = 3 * tris_.size();
+    const std::size_t nc = 3 * triangleCount();
     const int* begin = out_begin_.data();
     const int* out_corner = out_corner_.data();
     const int* out_tri = out_tri_.data();
@@ -303,7 +316,7 @@ class ConvexMeshHull {
   // connected component is a convex sphere (χ = 2), so χ = 2 leaves one.
   bool isGenusZero() const {
     const long nv = static_cast<long>(mesh_.vertices.size());
-    const long nf = static_cast<long>(tris_.size());
+    const long nf = static_cast<long>(triangleCount());
     return 2 * nv - nf == 4;
   }
 
@@ -317,15 +330,15 @@ class ConvexMeshHull {
     std::vector<int>& group_of = ws_.group_of;
     std::vector<int>& members = ws_.members;
     std::vector<int>& queue = ws_.queue;
-    group_of.assign(tris_.size(), -1);
+    group_of.assign(triangleCount(), -1);
     const int* neighbour = neighbour_.data();
     const Eigen::Vector3d* normal = normals_.data();
     const double* area_of = areas_.data();
     int g = 0;
-    for (std::size_t seed = 0; seed < tris_.size(); ++seed) {
+    for (std::size_t seed = 0; seed < triangleCount(); ++seed) {
       if (group_of[seed] >= 0) continue;
       Eigen::Vector3d area_normal = area_of[seed] * normal[seed];
-      double area_offset = area_of[seed] * normal[seed].dot(at(tris_[seed][0]));
+      double area_offset = area_of[seed] * normal[seed].dot(at(corner(static_cast<int>(seed), 0)));
       double area = area_of[seed];
       Eigen::Vector3d n = normal[seed];
       double offset = area_offset / area;
@@ -342,14 +355,14 @@ class ConvexMeshHull {
           const auto ti = static_cast<std::size_t>(t);
           if (group_of[ti] >= 0 || n.dot(normal[ti]) < cos_tolerance_) continue;
           bool close = true;
-          for (int j = 0; j < 3 && close; ++j) close = std::abs(n.dot(at(tris_[ti][j])) - offset) <= coplanar_distance_;
+          for (int j = 0; j < 3 && close; ++j) close = std::abs(n.dot(at(corner(t, j))) - offset) <= coplanar_distance_;
           if (!close) continue;
           group_of[ti] = g;
           for (int j = 0; j < 3; ++j) box.extend(at(corner(t, j)));
           members.push_back(t);
           queue.push_back(t);
           area_normal += area_of[ti] * normal[ti];
-          area_offset += area_of[ti] * normal[ti].dot(at(tris_[ti][0]));
+          area_offset += area_of[ti] * normal[ti].dot(at(corner(t, 0)));
           area += area_of[ti];
           n = area_normal.normalized();
           offset = area_offset / area;
@@ -367,15 +380,15 @@ class ConvexMeshHull {
   // groups far from its point without building their polygons.
   [[nodiscard]] HullFace faceOf(int seed, const Eigen::Vector3d& n, const std::vector<int>& members) const {
     HullFace face;
-    const auto& tri = tris_[static_cast<std::size_t>(seed)];
+    const int* tri = tri_data_ + 3 * static_cast<std::size_t>(seed);
     face.normal = n;
     if (members.size() == 1) {
       face.offset = n.dot(at(tri[0]));
-      face.vertices.assign(tri.begin(), tri.end());
+      face.vertices.assign(tri, tri + 3);
     } else {
       face.offset = supportAlong(n, members);
       face.vertices = polygonOfCollected();
-      if (face.vertices.size() < 3) face.vertices.assign(tri.begin(), tri.end());
+      if (face.vertices.size() < 3) face.vertices.assign(tri, tri + 3);
     }
     return face;
   }
@@ -384,7 +397,7 @@ class ConvexMeshHull {
   // then climbing the vertex graph, which on a convex surface ends at the
   // global maximum.
   [[nodiscard]] double supportAlong(const Eigen::Vector3d& n, const std::vector<int>& members) const {
-    int best = tris_[static_cast<std::size_t>(members.front())][0];
+    int best = corner(members.front(), 0);
     for (int t : members) {
       for (int k = 0; k < 3; ++k) {
         if (n.dot(at(corner(t, k))) > n.dot(at(best))) best = corner(t, k);
@@ -474,7 +487,8 @@ class ConvexMeshHull {
   double magnitude_{0.0};  // m: the largest |coordinate| of a vertex
   double volume_{0.0};
   ConvexHullWorkspace::Buffers& ws_;
-  std::vector<std::array<int, 3>>& tris_ = ws_.tris;      // outward-wound copies of the triangles
+  std::vector<std::array<int, 3>>& tris_ = ws_.tris;      // outward-wound copies, for an inward-wound mesh
+  const int* tri_data_{nullptr};  // 3 vertex indices per triangle, outward wound: the mesh's own, or tris_
   std::vector<Eigen::Vector3d>& normals_ = ws_.normals;  // unit, outward
   std::vector<double>& areas_ = ws_.areas;               // m²
   std::vector<int>& out_begin_ = ws_.out_begin;          // CSR offsets, per vertex
