@@ -340,8 +340,11 @@ class ConvexMeshHull {
       Eigen::Vector3d area_normal = area_of[seed] * normal[seed];
       double area_offset = area_of[seed] * normal[seed].dot(at(corner(static_cast<int>(seed), 0)));
       double area = area_of[seed];
-      Eigen::Vector3d n = normal[seed];
-      double offset = area_offset / area;
+      // The plane n·x = offset, n = area_normal / length, offset =
+      // area_offset / area, is tested without normalizing: the angle test
+      // squared, the distance test scaled by length·area > 0.
+      double length = area_normal.norm();
+      const double cos2 = cos_tolerance_ * cos_tolerance_;
       Eigen::AlignedBox3d box;  // of the members' vertices
       for (int j = 0; j < 3; ++j) box.extend(at(corner(static_cast<int>(seed), j)));
       members.assign(1, static_cast<int>(seed));
@@ -353,9 +356,15 @@ class ConvexMeshHull {
         for (int k = 0; k < 3; ++k) {
           const int t = neighbour[3 * s + k];
           const auto ti = static_cast<std::size_t>(t);
-          if (group_of[ti] >= 0 || n.dot(normal[ti]) < cos_tolerance_) continue;
+          if (group_of[ti] >= 0) continue;
+          const double along = area_normal.dot(normal[ti]);  // = length · cos(angle)
+          if (along < 0.0 || along * along < cos2 * area_normal.squaredNorm()) continue;
+          const double scaled_offset = length * area_offset;
+          const double scaled_distance = coplanar_distance_ * length * area;
           bool close = true;
-          for (int j = 0; j < 3 && close; ++j) close = std::abs(n.dot(at(corner(t, j))) - offset) <= coplanar_distance_;
+          for (int j = 0; j < 3 && close; ++j) {
+            close = std::abs(area * area_normal.dot(at(corner(t, j))) - scaled_offset) <= scaled_distance;
+          }
           if (!close) continue;
           group_of[ti] = g;
           for (int j = 0; j < 3; ++j) box.extend(at(corner(t, j)));
@@ -364,11 +373,11 @@ class ConvexMeshHull {
           area_normal += area_of[ti] * normal[ti];
           area_offset += area_of[ti] * normal[ti].dot(at(corner(t, 0)));
           area += area_of[ti];
-          n = area_normal.normalized();
-          offset = area_offset / area;
+          length = area_normal.norm();
         }
       }
-      on_group(static_cast<int>(seed), members.size() == 1 ? normal[seed] : n, members, box);
+      on_group(static_cast<int>(seed), members.size() == 1 ? normal[seed] : Eigen::Vector3d(area_normal / length),
+               members, box);
       ++g;
     }
   }
