@@ -137,13 +137,20 @@ class ConvexMeshHull {
   // Collinearity threshold of the face polygons' 2D hulls (m²).
   [[nodiscard]] double collinearEps() const { return 1e-12 * extent_ * extent_; }
 
-  // Valid indices, positive volume (flipping an inward-wound mesh), and a
-  // usable normal on every triangle.
+  // Finite vertices, valid indices, positive volume (flipping an
+  // inward-wound mesh), and a usable normal on every triangle.
   bool orient() {
     const int nv = static_cast<int>(mesh_.vertices.size());
     if (nv < 4 || mesh_.triangles.size() < 4) return false;
     Eigen::AlignedBox3d box;
-    for (const auto& p : mesh_.vertices) box.extend(p);
+    // The coordinates' sum is finite only if every coordinate is (a NaN or
+    // an infinity never cancels), so one pass gives the box and the check.
+    double sum = 0.0;
+    for (const auto& p : mesh_.vertices) {
+      box.extend(p);
+      sum += p.sum();
+    }
+    if (!std::isfinite(sum)) return false;
     extent_ = box.diagonal().maxCoeff();
     if (!(extent_ > 0.0)) return false;
     magnitude_ = std::max(box.min().cwiseAbs().maxCoeff(), box.max().cwiseAbs().maxCoeff());
@@ -524,30 +531,29 @@ void requireFinite(const TriangleMesh& mesh) {
 }  // namespace
 
 bool isConvexSurface(const TriangleMesh& mesh) {
-  for (const auto& v : mesh.vertices) {
-    if (!v.allFinite()) return false;
-  }
   ConvexHullWorkspace workspace;
   return ConvexMeshHull(mesh, 0.0, 0.0, *workspace.buffers_).convex();
 }
 
 ConvexHull computeConvexHull(const TriangleMesh& mesh, double coplanar_tolerance_rad, double coplanar_distance,
                              ConvexHullWorkspace& workspace) {
-  requireFinite(mesh);
+  // The fast path takes only finite meshes, so the check is needed on the
+  // general path alone.
   if (auto hull = ConvexMeshHull(mesh, coplanar_tolerance_rad, coplanar_distance, *workspace.buffers_).build()) {
     return *std::move(hull);
   }
+  requireFinite(mesh);
   return computeConvexHull(mesh.vertices, coplanar_tolerance_rad, coplanar_distance);
 }
 
 HullFaceSubset hullFacesAround(const TriangleMesh& mesh, const Eigen::Vector3d& point, double margin,
                                double coplanar_tolerance_rad, double coplanar_distance,
                                ConvexHullWorkspace& workspace) {
-  requireFinite(mesh);
   if (auto subset = ConvexMeshHull(mesh, coplanar_tolerance_rad, coplanar_distance, *workspace.buffers_)
                         .facesAround(point, margin)) {
     return *std::move(subset);
   }
+  requireFinite(mesh);
   return detail::hullFacesAround(mesh.vertices, point, margin, coplanar_tolerance_rad, coplanar_distance);
 }
 
