@@ -220,4 +220,46 @@ TEST(HullPolygonHelpers, BoxMayHoldNeedsTheMarginInsideOnBothAxes) {
   EXPECT_TRUE(detail::boxMayHold(lo, hi, Eigen::Vector2d(0.1, 0.05), 0.0, 1e-9));  // on the corner, within slack
 }
 
+// A unit cube whose edge at y = z = 1 is bevelled by a strip 5e-13 m wide
+// (two triangles, each of doubled area 7e-13 m², above the fast path's
+// degenerate bound 1e-14 extent² but below the polygon test's collinearity
+// tolerance 1e-12 extent²): the strip's points lie on one line within that
+// tolerance, so it keeps its seed triangle as its polygon rather than
+// vanishing, and face indices still count every merged group.
+TriangleMesh sliverCube() {
+  const double d = 5e-13;
+  TriangleMesh m;
+  m.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1},
+                {1, 0, 1}, {1, 1, 1 - d}, {0, 1, 1 - d}, {1, 1 - d, 1}, {0, 1 - d, 1}};
+  m.triangles = {{0, 2, 1}, {0, 3, 2},                         // bottom, z = 0
+                 {0, 1, 5}, {0, 5, 4},                         // y = 0
+                 {0, 4, 9}, {0, 9, 7}, {0, 7, 3},              // x = 0
+                 {1, 2, 6}, {1, 6, 8}, {1, 8, 5},              // x = 1
+                 {4, 5, 8}, {4, 8, 9},                         // top, z = 1
+                 {3, 7, 6}, {3, 6, 2},                         // y = 1
+                 {7, 9, 8}, {7, 8, 6}};                        // the bevel
+  return m;
+}
+
+TEST(HullFacesAround, ASliverStripKeepsItsSeedTriangleAsItsFace) {
+  const TriangleMesh cube = sliverCube();
+  ASSERT_TRUE(tandem::twin::isConvexSurface(cube));
+  ConvexHullWorkspace workspace;
+  const ConvexHull hull = computeConvexHull(cube, 0.02, 1e-4, workspace);
+  ASSERT_EQ(hull.faces.size(), 7u);  // six sides and the strip
+  int strips = 0;
+  for (const auto& f : hull.faces) {
+    EXPECT_GE(f.vertices.size(), 3u);
+    if (std::abs(f.normal.y() - std::sqrt(0.5)) < 1e-3 && std::abs(f.normal.z() - std::sqrt(0.5)) < 1e-3) {
+      ++strips;
+      EXPECT_EQ(f.vertices.size(), 3u);  // the seed triangle
+      EXPECT_NEAR(f.offset, std::sqrt(2.0), 1e-9);
+    }
+  }
+  EXPECT_EQ(strips, 1);
+  // The indices of the faces around a point count the strip too.
+  expectExactSubset(cube, Eigen::Vector3d(0.5, 0.5, 0.5), 0.0);
+  expectExactSubset(cube, Eigen::Vector3d(0.5, 0.9, 0.9), 0.0);
+}
+
 }  // namespace
