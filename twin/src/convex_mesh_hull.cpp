@@ -328,8 +328,9 @@ class ConvexMeshHull {
   }
 
   // Adjacent triangles merged while their normals stay within the angle
-  // tolerance of the group's area-weighted plane and their vertices within
-  // the distance tolerance of it; calls on_group(seed, normal, members, box)
+  // tolerance of the group's area-weighted plane and the vertex each joining
+  // triangle adds (the one off the edge it joins across) lies within the
+  // distance tolerance of it; calls on_group(seed, normal, members, box)
   // for each group, seeds in triangle order, normal the group's unit normal,
   // box the bounding box of its members' vertices (object frame, m).
   template <class OnGroup>
@@ -368,13 +369,15 @@ class ConvexMeshHull {
           if (along < 0.0 || along * along < cos2 * area_normal.squaredNorm()) continue;
           const double scaled_offset = length * area_offset;
           const double scaled_distance = coplanar_distance_ * length * area;
-          bool close = true;
-          for (int j = 0; j < 3 && close; ++j) {
-            close = std::abs(area * area_normal.dot(at(corner(t, j))) - scaled_offset) <= scaled_distance;
-          }
-          if (!close) continue;
+          // t shares the edge k of s, whose two vertices are in the group
+          // already: only its third vertex is new (the XOR of t's three
+          // vertices and the edge's two leaves it).
+          const int far = corner(t, 0) ^ corner(t, 1) ^ corner(t, 2) ^ corner(s, k) ^
+                          corner(s, static_cast<int>(kNext[static_cast<std::size_t>(k)]));
+          const Eigen::Vector3d& x = at(far);
+          if (!(std::abs(area * area_normal.dot(x) - scaled_offset) <= scaled_distance)) continue;
           group_of[ti] = g;
-          for (int j = 0; j < 3; ++j) box.extend(at(corner(t, j)));
+          box.extend(x);
           members.push_back(t);
           queue.push_back(t);
           area_normal += area_of[ti] * normal[ti];
