@@ -71,7 +71,9 @@ class ConvexMeshHull {
   ConvexMeshHull(const TriangleMesh& mesh, double coplanar_tolerance_rad, double coplanar_distance,
                  ConvexHullWorkspace::Buffers& workspace)
       : mesh_(mesh),
-        cos_tolerance_(std::cos(coplanar_tolerance_rad)),
+        // Clamped at 0 (a tolerance of at most 90°), so the merge's angle test
+        // may compare squares; adjacent faces further apart never merge.
+        cos_tolerance_(std::max(0.0, std::cos(coplanar_tolerance_rad))),
         coplanar_distance_(coplanar_distance),
         ws_(workspace) {}
 
