@@ -12,6 +12,7 @@ add_executable(tandem_bench
   bench_pregrasp.cpp
   bench_render.cpp
   bench_plan.cpp
+  bench_turning.cpp
   bench_twin_first.cpp
   bench_visibility.cpp
   bench_world.cpp

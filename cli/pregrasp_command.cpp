@@ -10,6 +10,7 @@
 #include <tandem/planner/knowledge_cache.hpp>
 #include <tandem/planner/object_knowledge.hpp>
 #include <tandem/planner/pivot_reach.hpp>
+#include <tandem/planner/planner.hpp>
 #include <tandem/planner/pregrasp_setup.hpp>
 #include <tandem/planner/task_params.hpp>
 #include <tandem/twin/input_error.hpp>
@@ -25,6 +26,7 @@
 #include <map>
 #include <numbers>
 #include <optional>
+#include <set>
 
 namespace tandem::cli {
 
@@ -71,6 +73,7 @@ struct Context {
   const planner::PandaIk& ik;
   planner::ScenePivotSetup base;  ///< at the scenario's orientation
   planner::CollisionChecker& checker;
+  std::string object;             ///< the object's name
 };
 
 nlohmann::json postureJson(const Context& ctx, const GraspingPosture& p) {
@@ -125,45 +128,70 @@ PregraspResult optimize(const Context& ctx, const planner::PivotSetup& setup, Pr
                                           [&](const Eigen::VectorXd& q) { return ctx.checker.valid(q); });
 }
 
-/// Pre-grasp rotation as the pregrasp_rotate task executes it: the handle is
-/// grasped at the object's current angle, the object pivoted on its support,
-/// then lifted. Success needs a posture whose payload margin is ≥ 0 and whose
-/// pivot back to angle 0 (planner::pivotFromCurrentAngle, the task's screen)
-/// is collision-free, so the grasp at the current angle is reachable. As the
-/// task does, the global selection's postures that can be pivoted into are
-/// refined best first, up to PregraspRotateParams::max_candidates of them.
-struct Rotation {
-  PregraspResult result;  ///< the successful posture, else the best refined one tried
-  bool success{false};
-};
+/// Pre-grasp rotation as the pregrasp_rotate task executes it: its own plan
+/// (planner::Planner::plan), with the handle grasped where the object stands
+/// or after a turning grasp turned it. Success means the plan exists.
+nlohmann::json rotationJson(const planner::PlanResult& r) {
+  nlohmann::json j;
+  j["success"] = r.ok();
+  j["turning_grasp_needed"] = r.ok() && !r.plan->turning_grasps.empty();
+  j["turning_grasps"] = r.ok() ? r.plan->turning_grasps : std::vector<std::size_t>{};
+  j["turned_angle_deg"] = r.ok() ? r.plan->turned_angle * kDeg : 0.0;
+  j["object_angle_deg"] = r.ok() ? nlohmann::json(r.plan->object_angle * kDeg) : nlohmann::json(nullptr);
+  j["payload_margin_kg"] =
+      r.ok() && r.plan->payload_margin_kg ? nlohmann::json(*r.plan->payload_margin_kg) : nlohmann::json(nullptr);
+  j["plan_ms"] = r.total_ms;
+  if (!r.ok()) j["reason"] = r.reason;
+  return j;
+}
 
-Rotation rotate(const Context& ctx, const planner::PivotSetup& setup, const PregraspOptions& o) {
-  const planner::PregraspRotateParams task;
-  const planner::PostureFilter admissible = [&](const Eigen::VectorXd& q) { return ctx.checker.valid(q); };
-  const std::vector<GraspingPosture> candidates = planner::selectGraspingPostures(ctx.ik, setup, o, admissible);
-  Rotation out;
-  std::size_t tried = 0;
-  for (const auto& c : candidates) {
-    if (tried >= task.max_candidates) break;
-    if (!planner::pivotFromCurrentAngle(ctx.ik, setup, c, task.pivot_step).track.solved()) continue;
-    ++tried;
-    PregraspResult r = planner::refinePregraspPosture(ctx.ik, setup, o, c, admissible);
-    if (!r.refined) continue;
-    const bool pivots = planner::pivotFromCurrentAngle(ctx.ik, setup, *r.refined, task.pivot_step, admissible)
-                            .track.solved();
-    if (pivots && r.refined->payload_margin_kg >= 0.0) return {std::move(r), true};
-    if (!out.result.refined || r.refined->payload_margin_kg > out.result.refined->payload_margin_kg) {
-      out.result = std::move(r);
-      out.result.reason = pivots ? "payload margin below zero at every posture that can be pivoted into"
-                                 : "no collision-free pivot from the current angle";
-    }
-  }
-  if (candidates.empty()) {
-    out.result.reason = "no handle grasp reachable and collision-free at any sampled angle";
-  } else if (tried == 0) {
-    out.result.reason = "no grasping posture can be pivoted into from the current angle";
+/// The object turned by `heading` (rad) about the vertical through its centre
+/// of mass, in a copy of the scene.
+twin::Scene turnedScene(const twin::Scene& scene, const std::string& object, double heading) {
+  twin::Scene out = scene;
+  for (auto& o : out.objects) {
+    if (o.name != object) continue;
+    const Eigen::Vector3d com_W = o.pose * o.com;
+    o.pose = Eigen::Translation3d(com_W) * Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()) *
+             Eigen::Translation3d(-com_W) * o.pose;
   }
   return out;
+}
+
+/// Direct grasping as the task needs it: a liftable handle posture at the
+/// current angle whose straight approach (planner::approachToGrasp, the
+/// task's reach check: gripper open, the object where it stands, contacts
+/// at the grasp margin) is collision-free. The refined posture is checked,
+/// then the global selection's pick when the refinement moved.
+bool directExecutable(const Context& ctx, const planner::PivotSetup& setup, const PregraspResult& r,
+                      const twin::Pose& X_W_object, std::string& why) {
+  if (!liftable(r)) {
+    why = r.refined ? "payload margin below zero" : (r.reason.empty() ? "no handle posture" : r.reason);
+    return false;
+  }
+  const planner::MotionParams motion;
+  planner::ArmChecker& arm = ctx.checker.arm();
+  twin::World& world = ctx.checker.world();
+  const std::string object = ctx.object;
+  const twin::Pose saved = world.objectPose(object);
+  const std::set<std::string> ignored = arm.ignored();
+  const double margin = arm.margin();
+  world.setObjectPose(object, X_W_object);
+  arm.setIgnored({});
+  arm.setMargin(motion.grasp_margin);
+  bool ok = false;
+  for (const auto* p : {&*r.refined, r.initial ? &*r.initial : nullptr}) {
+    if (!p || ok || p->payload_margin_kg < 0.0) continue;
+    const twin::Pose X_base_tool = planner::graspTarget(setup, p->object_angle, p->grasp_index, ctx.base.gravity_base);
+    const planner::PoseTrackResult a = planner::approachToGrasp(
+        ctx.ik, X_base_tool, motion.approach_distance, p->q, [&](const Eigen::VectorXd& q) { return arm.valid(q); });
+    ok = a.solved();
+    if (!ok) why = "the straight approach to the handle fails (" + a.reason + ")";
+  }
+  arm.setIgnored(ignored);
+  arm.setMargin(margin);
+  world.setObjectPose(object, saved);
+  return ok;
 }
 
 double median(std::vector<double> v) {
@@ -224,7 +252,7 @@ int pregraspCommand(const std::vector<std::string>& raw) {
   // Postures are admissible when the arm is collision-free against the scene
   // (supports, other objects, humans, itself); the object being turned is
   // left out, its hand-vs-support clearance is part of the handle grasps.
-  const twin::World world(scene);
+  twin::World world(scene);
   planner::CollisionChecker checker(
       world, model.chain(),
       std::make_shared<const planner::NeverCollidingPairs>(planner::computeNeverCollidingPairs(world)));
@@ -232,7 +260,22 @@ int pregraspCommand(const std::vector<std::string>& raw) {
   checker.arm().setGripperWidth(scene.robot.gripper.max_width);
 
   Context ctx{scenario, model, ik, planner::makeScenePivotSetup(scene, *object, knowledge.grasps, params.gripper),
-              checker};
+              checker, object->name};
+
+  // Rotation is counted by the pregrasp_rotate task itself, on the same
+  // knowledge (cache) and with the same cost.
+  planner::PlannerOptions planner_options;
+  if (!cache_dir.empty()) planner_options.knowledge_cache_directory = cache_dir;
+  planner::Planner task_planner(scene, planner_options);
+  planner::TaskRequest request;
+  request.task = "pregrasp_rotate";
+  request.object = object->name;
+  request.seed = scenario.seed;
+  if (options.cost.kind == PostureCostKind::joint_torque) request.pregrasp_rotate.cost_joint = options.cost.joint + 1;
+  auto planRotation = [&](double heading) {
+    const twin::World belief(heading == 0.0 ? scene : turnedScene(scene, object->name, heading));
+    return task_planner.plan(request, belief);
+  };
   options.gravity = ctx.base.gravity_base;
   // The best postures of a few sampled angles are refined: the margin has
   // several local optima over the (redundancy, angle) subspace.
@@ -247,8 +290,12 @@ int pregraspCommand(const std::vector<std::string>& raw) {
   out["handle_grasps"] = ctx.base.grasp_ids.size();
   out.update(resultJson(ctx, result));
   out["direct"] = resultJson(ctx, direct);
-  out["direct"]["success"] = liftable(direct);
-  out["rotation_success"] = rotate(ctx, ctx.base.setup, options).success;
+  std::string direct_why;
+  out["direct"]["success"] = directExecutable(ctx, ctx.base.setup, direct, object->pose, direct_why);
+  if (!direct_why.empty() && !out["direct"]["success"].get<bool>()) out["direct"]["failure"] = direct_why;
+  const planner::PlanResult rotation0 = planRotation(0.0);
+  out["rotation"] = rotationJson(rotation0);
+  out["rotation_success"] = rotation0.ok();
   if (!json) {
     std::printf("tandem pregrasp: %s in %s, cost %s, %zu handle grasps of %zu\n", object->name.c_str(),
                 scenario.source_path.c_str(), costName(options.cost).c_str(), ctx.base.grasp_ids.size(),
@@ -264,6 +311,18 @@ int pregraspCommand(const std::vector<std::string>& raw) {
     } else {
       std::printf("  direct   no grasping posture without rotation: %s\n", direct.reason.c_str());
     }
+    if (!out["direct"]["success"].get<bool>()) std::printf("  direct grasping fails: %s\n", direct_why.c_str());
+    if (!rotation0.ok()) {
+      std::printf("  pregrasp_rotate plan: fails: %s\n", rotation0.reason.c_str());
+    } else if (rotation0.plan->turning_grasps.empty()) {
+      std::printf("  pregrasp_rotate plan: ok, object angle %.2f deg, the handle grasped where it stands\n",
+                  rotation0.plan->object_angle * kDeg);
+    } else {
+      std::printf("  pregrasp_rotate plan: ok, object angle %.2f deg, a turning grasp turned it %.1f deg in %zu "
+                  "turn(s) first\n",
+                  rotation0.plan->object_angle * kDeg, rotation0.plan->turned_angle * kDeg,
+                  rotation0.plan->turning_grasps.size());
+    }
   }
 
   const bool compare = args.has("--compare-costs");
@@ -278,23 +337,37 @@ int pregraspCommand(const std::vector<std::string>& raw) {
     for (std::uint64_t k = 0; k < n; ++k) {
       const double heading = 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(n);
       const planner::PivotSetup setup = turned(ctx, heading);
-      const PregraspResult direct_k = optimize(ctx, setup, options, true);
-      const Rotation turn = rotate(ctx, setup, options);
-      const PregraspResult& rotation = turn.result;
-      direct_ok += liftable(direct_k) ? 1 : 0;
-      rotation_ok += turn.success ? 1 : 0;
-      per.push_back({{"heading_deg", heading * kDeg},
-                     {"direct", resultJson(ctx, direct_k)},
-                     {"rotation", resultJson(ctx, rotation)},
-                     {"direct_success", liftable(direct_k)},
-                     {"rotation_success", turn.success}});
+      if (sweep) {
+        const twin::Scene turned_scene = turnedScene(scene, object->name, heading);
+        const PregraspResult direct_k = optimize(ctx, setup, options, true);
+        std::string why;
+        const bool direct_success =
+            directExecutable(ctx, setup, direct_k, turned_scene.findObject(object->name)->pose, why);
+        const planner::PlanResult rotation = k == 0 ? rotation0 : planRotation(heading);
+        direct_ok += direct_success ? 1 : 0;
+        rotation_ok += rotation.ok() ? 1 : 0;
+        nlohmann::json direct_json = resultJson(ctx, direct_k);
+        if (!direct_success) direct_json["failure"] = why;
+        per.push_back({{"heading_deg", heading * kDeg},
+                       {"direct", direct_json},
+                       {"rotation", rotationJson(rotation)},
+                       {"direct_success", direct_success},
+                       {"rotation_success", rotation.ok()}});
+        if (!json) {
+          std::printf("  heading %6.1f deg: direct %s, rotation %s", heading * kDeg, direct_success ? "ok" : "fails",
+                      rotation.ok() ? "ok" : "fails");
+          if (rotation.ok() && !rotation.plan->turning_grasps.empty()) {
+            std::printf(" (turning grasp turned it %.1f deg in %zu turn%s first)", rotation.plan->turned_angle * kDeg,
+                        rotation.plan->turning_grasps.size(), rotation.plan->turning_grasps.size() == 1 ? "" : "s");
+          } else if (!rotation.ok()) {
+            std::printf(": %s", rotation.reason.c_str());
+          }
+          std::printf("\n");
+        }
+      }
       if (compare) {
         // The optimizer's own optimum (Fig. 3), not the pivotable posture.
         payload_optima.push_back(optimize(ctx, setup, payload_options, false));
-      }
-      if (!json) {
-        std::printf("  heading %6.1f deg: direct %s, rotation %s\n", heading * kDeg,
-                    liftable(direct_k) ? "ok" : "fails", turn.success ? "ok" : "fails");
       }
     }
     if (sweep) {

@@ -37,6 +37,7 @@ tandem_add_module(planner
     src/pregrasp_posture.cpp
     src/pregrasp_setup.cpp
     src/pregrasp_rotate.cpp
+    src/pregrasp_turning.cpp
     src/pivot_path.cpp
     src/pivot_reach.cpp
     src/space_orientations.cpp

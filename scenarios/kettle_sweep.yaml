@@ -1,14 +1,23 @@
 # Pre-grasp rotation of a kettle (Chang & Pollard, §III-B/C): a full 2.0 kg
-# kettle stands on the table near the edge of the Panda's workspace.
+# kettle stands on the table 0.68 m in front of the Panda's base.
 # `tandem pregrasp kettle_sweep.yaml --object kettle --sweep 24` counts, over
 # 24 initial orientations every 15°, direct grasping (a liftable handle
-# posture where it stands) and pre-grasp rotation as pregrasp_rotate executes
-# it (grasp the handle where it stands, pivot, lift). Both succeed at 13 of
-# 24: where the handle faces away (120°–270°) it cannot be grasped at all, so
-# it cannot be turned by it either; where it can, the margin is already ≥ 0
-# (≥ 2.3 kg spare even with a 3 kg kettle anywhere from x 0.70 to 0.95 m),
-# so the paper's "reachable only in a posture whose payload margin is small"
-# case does not arise with this arm's effort limits.
+# posture where it stands whose straight approach is collision-free) and
+# pre-grasp rotation as pregrasp_rotate plans it: the handle grasped where it
+# stands and pivoted, or, where no handle grasp can start the pivot, the
+# kettle first turned on the table by a turning grasp (the handle's top bar
+# next to the body, taken from above; §III-B-1's "contact that is less
+# constrained than grasping contact"), released, and the handle taken where
+# it then is. Measured (payload cost): direct 19/24 (fails at 90°, 105°,
+# 120°, 135°, 180°), rotation 24/24, a turning grasp at 120°–180° (turned
+# −100° … −160°, one turn each). With --cost joint:2: direct 15/24, rotation
+# 23/24 (at 210° every handle posture tried breaks on its retreat or lift-off
+# and no turning grasp is reachable). The margin never limits (≥ 3.5 kg
+# spare at every direct posture, ≥ 9.2 kg at every planned rotation); the
+# reach does. At x 0.95 m (the handle up to 0.98 m from the base) no turning
+# grasp is reachable from above where the handle faces away (direct 8/24,
+# rotation 11/24 there). The lid knob gives no gripper grasp (its Ø 24 mm
+# stem is too short for the fingertips to clear the lid, its cap tapers).
 name: kettle_sweep
 seed: 11
 robot:
@@ -33,7 +42,7 @@ objects:
     mass: 2.0
     front: [1, 0, 0]
     top: [0, 0, 1]
-    pose: {xyz: [0.95, 0.0, 0.741]}
+    pose: {xyz: [0.78, 0.0, 0.741]}
     color: [0.75, 0.75, 0.78, 1]
 sequence:
   - {task: pregrasp_rotate, object: kettle}

@@ -327,14 +327,20 @@ foreach(case IN ITEMS "bad_syntax|grpc://nohost|2|driver URL .grpc://nohost.: no
 endforeach()
 
 # tandem pregrasp: pre-grasp rotation of a kettle (Chang & Pollard). Over 24
-# initial orientations every 15°, rotation counts only what pregrasp_rotate
-# can execute (handle grasped where the kettle stands): 13 of 24 for both, see
-# scenarios/kettle_sweep.yaml; a heavy kettle gains payload margin by rotating.
-foreach(cost IN ITEMS payload joint:2)
+# initial orientations every 15°, rotation counts what pregrasp_rotate plans
+# (the handle grasped where the kettle stands, or after a turning grasp turned
+# it), direct grasping a liftable handle posture at the current angle with a
+# collision-free straight approach: see scenarios/kettle_sweep.yaml. Each case
+# is COST|ROTATIONS|DIRECTS (measured); a heavy kettle gains payload margin by rotating.
+foreach(case IN ITEMS "payload|24|19" "joint:2|23|15")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 cost)
+  list(GET parts 1 rotations)
+  list(GET parts 2 directs)
   string(REPLACE ":" "" cost_name ${cost})
   add_test(NAME scenario.pregrasp.kettle_sweep_${cost_name}
            COMMAND ${CMAKE_COMMAND} -DTANDEM=$<TARGET_FILE:tandem> -DMODE=sweep -DORIENTATIONS=24
-                   -DROTATIONS=13 -DDIRECTS=13
+                   -DROTATIONS=${rotations} -DDIRECTS=${directs}
                    -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/kettle_sweep.yaml -DOBJECT_NAME=kettle
                    "-DARGS=--sweep;24;--cost;${cost}"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_pregrasp.cmake)

@@ -173,6 +173,8 @@ json planJson(const StepReport& s) {
           {"object_angle_deg", p.object_angle * 180.0 / M_PI},
           {"initial_object_angle_deg", p.initial_object_angle * 180.0 / M_PI},
           {"refinement_steps", p.refinement_steps},
+          {"turning_grasps", p.turning_grasps},
+          {"turned_angle_deg", p.turned_angle * 180.0 / M_PI},
           {"pivot_point", vec(p.pivot_point)},
           {"actions", actions}};
 }

@@ -7,6 +7,35 @@
 
 namespace tandem::planner {
 
+namespace {
+
+bool handAbove(const GripperGeometry& gripper, const GripperGrasp& g, const HandleGraspOptions& options,
+               const Eigen::Vector3d& up, double floor) {
+  const double opening = std::min(g.width + options.opening_clearance, gripper.max_opening);
+  for (const OrientedBox& box : gripperBoxes(gripper, g.X_object_tool, opening)) {
+    for (int corner = 0; corner < 8; ++corner) {
+      const Eigen::Vector3d c((corner & 1) ? box.half_size.x() : -box.half_size.x(),
+                              (corner & 2) ? box.half_size.y() : -box.half_size.y(),
+                              (corner & 4) ? box.half_size.z() : -box.half_size.z());
+      if ((box.X_object_box * c).dot(up) < floor + options.support_clearance) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+bool handClearsSupport(const twin::ObjectSpec& object, const GripperGrasp& grasp, const GripperGeometry& gripper,
+                       const HandleGraspOptions& options) {
+  if (!object.mesh || object.mesh->empty()) {
+    throw std::invalid_argument("handClearsSupport: object '" + object.name + "' has no mesh");
+  }
+  const Eigen::Vector3d up = object.top.normalized();
+  double floor = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& v : object.mesh->vertices) floor = std::min(floor, v.dot(up));
+  return handAbove(gripper, grasp, options, up, floor);
+}
+
 std::vector<std::size_t> handleGraspIndices(const twin::ObjectSpec& object, const std::vector<GripperGrasp>& grasps,
                                             const GripperGeometry& gripper, const HandleGraspOptions& options) {
   if (!object.mesh || object.mesh->empty()) {
@@ -40,16 +69,7 @@ std::vector<std::size_t> handleGraspIndices(const twin::ObjectSpec& object, cons
   for (std::size_t i = 0; i < grasps.size(); ++i) {
     const GripperGrasp& g = grasps[i];
     if ((g.X_object_tool.translation() - object.com).dot(back) < min_offset) continue;
-    const double opening = std::min(g.width + options.opening_clearance, gripper.max_opening);
-    bool above = true;
-    for (const OrientedBox& box : gripperBoxes(gripper, g.X_object_tool, opening)) {
-      for (int corner = 0; corner < 8 && above; ++corner) {
-        const Eigen::Vector3d c((corner & 1) ? box.half_size.x() : -box.half_size.x(),
-                                (corner & 2) ? box.half_size.y() : -box.half_size.y(),
-                                (corner & 4) ? box.half_size.z() : -box.half_size.z());
-        above = (box.X_object_box * c).dot(up) >= floor + options.support_clearance;
-      }
-    }
+    const bool above = handAbove(gripper, g, options, up, floor);
     if (above) out.push_back(i);
   }
   return out;

@@ -255,6 +255,13 @@ bool planReturnPath(MotionContext& ctx, PlaceMotion& place, const twin::Pose& X_
   return true;
 }
 
+std::optional<std::vector<Eigen::VectorXd>> planFreeArmPath(MotionContext& ctx, const Eigen::VectorXd& from,
+                                                            const Eigen::VectorXd& to, const twin::Pose& X_W_object,
+                                                            std::uint64_t salt, StageReport& stage,
+                                                            const std::string& failure) {
+  return freeArmPath(ctx, from, to, X_W_object, salt, stage, failure);
+}
+
 twin::JointTrajectory timedTrajectory(const MotionContext& ctx, const std::vector<Eigen::VectorXd>& waypoints,
                                       double velocity_scale) {
   const std::vector<std::string>& names = ctx.checker.chain().jointNames();

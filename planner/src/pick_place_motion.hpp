@@ -90,6 +90,16 @@ struct PlaceMotion {
 [[nodiscard]] bool planReturnPath(MotionContext& ctx, PlaceMotion& place, const twin::Pose& X_W_place,
                                   StageReport& path_stage);
 
+/// A free-space path (RRTConnect) from → to with the gripper open, nothing
+/// held and the object at X_W_object, counted and timed in `stage`
+/// (`failure` names a rejection); `salt` varies the random stream.
+[[nodiscard]] std::optional<std::vector<Eigen::VectorXd>> planFreeArmPath(MotionContext& ctx,
+                                                                          const Eigen::VectorXd& from,
+                                                                          const Eigen::VectorXd& to,
+                                                                          const twin::Pose& X_W_object,
+                                                                          std::uint64_t salt, StageReport& stage,
+                                                                          const std::string& failure);
+
 /// `waypoints` timed within the velocity and acceleration limits
 /// (timeParametrizeTrapezoidal), at `velocity_scale` of the velocity limits.
 [[nodiscard]] twin::JointTrajectory timedTrajectory(const MotionContext& ctx,

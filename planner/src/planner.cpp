@@ -86,7 +86,8 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
                                object->name, "", request.seed};
   if (auto top = belief.restingOn(object->name)) motion.start_support = top->body;
   if (!needs_human) {
-    detail::PregraspContext ctx{request, *object, knowledge(*object), motion, *model_, panda_ik_.get(), panda_ik_missing_};
+    detail::PregraspContext ctx{request, *object, knowledge(*object), motion, *model_, panda_ik_.get(), panda_ik_missing_,
+                                options_.gripper};
     return detail::planPregraspRotate(ctx);
   }
   twin::HumanSpec human = *human_spec;

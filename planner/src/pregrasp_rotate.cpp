@@ -5,7 +5,7 @@
 // object on its support about the vertical through its centre of mass to the
 // chosen angle (each IK point exact, the branch continuous), check the
 // lift-off there, set it down, let go and withdraw.
-#include "tasks.hpp"
+#include "pregrasp_turning.hpp"
 
 #include <tandem/planner/dynamics.hpp>
 #include <tandem/planner/pivot_path.hpp>
@@ -112,29 +112,13 @@ struct MotionStages {
   StageReport home{"path_return"};
 };
 
-/// The frames of the pivot, fixed for one plan.
-struct PivotFrames {
-  twin::Pose X_W_base, X_base_W, X_W_object0, X_base_object0;
-  Eigen::Vector3d pivot_W, pivot_base;
-  std::string support;  ///< the body the object slides on
-};
-
-void holdAt(ArmChecker& chk, const std::string& object, const twin::Pose& X_W_object, const Eigen::VectorXd& q,
-            double width, const std::string& support) {
-  twin::World& world = chk.world();
-  world.setObjectPose(object, X_W_object);
-  chk.setArm(q);
-  chk.setGripperWidth(width);
-  world.attachObject(object, world.scene().robot.arm_tip_link);
-  chk.setIgnored({support});  // it slides on (and lifts off) its support
-  chk.setMargin(0.0);
-}
-
 /// Every motion for `target` held by `X_object_tool`, or nullopt with the
-/// failing stage's rejection counted.
+/// failing stage's rejection counted. The free path to the handle starts at
+/// `approach_from` when given (after a turning grasp), else at the plan's
+/// start; the path home always ends there.
 std::optional<PivotMotion> planMotion(PregraspContext& ctx, const PivotFrames& f, const GraspingPosture& target,
                                       const twin::Pose& X_object_tool, double width, MotionStages& st,
-                                      std::string& why) {
+                                      std::string& why, const Eigen::VectorXd* approach_from = nullptr) {
   const PregraspRotateParams& P = ctx.request.pregrasp_rotate;
   MotionContext& motion = ctx.motion;
   ArmChecker& chk = motion.checker;
@@ -181,14 +165,14 @@ std::optional<PivotMotion> planMotion(PregraspContext& ctx, const PivotFrames& f
   t0 = Clock::now();
   ++st.reach.in;
   const twin::Pose X_base_tool0 = f.X_base_object0 * X_object_tool;
-  const twin::Pose X_base_pre = X_base_tool0 * Eigen::Translation3d(0.0, 0.0, -motion.params.approach_distance);
   PoseTrackResult approach;
   {
     WorldGuard guard(world);
     chk.setGripperWidth(gripper.max_width);
     chk.setIgnored({});
     chk.setMargin(motion.params.grasp_margin);
-    approach = trackStraightLine(*ctx.ik, X_base_tool0, X_base_pre, m.pivot.front(), validity(chk));
+    approach = approachToGrasp(*ctx.ik, X_base_tool0, motion.params.approach_distance, m.pivot.front(),
+                               validity(chk));
   }
   timed(st.reach, t0);
   if (!approach.solved()) {
@@ -200,7 +184,11 @@ std::optional<PivotMotion> planMotion(PregraspContext& ctx, const PivotFrames& f
   PickMotion pick;
   pick.approach_segment = reversed(approach.waypoints);
   pick.q_pregrasp = pick.approach_segment.front();
-  if (!planApproachPath(motion, pick, st.approach_path)) {
+  const Eigen::VectorXd q_start = motion.q_start;
+  if (approach_from) motion.q_start = *approach_from;
+  const bool path_found = planApproachPath(motion, pick, st.approach_path);
+  motion.q_start = q_start;
+  if (!path_found) {
     why = "unreachable handle: no free path to its pre-grasp";
     return std::nullopt;
   }
@@ -337,13 +325,17 @@ PlanResult planPregraspRotate(PregraspContext& ctx) {
 
   // Only postures the arm can pivot into from the current angle: the
   // backward pivot of each (analytic IK only, no collision yet) must reach
-  // angle 0 while holding its grasp. Cheap (one IK per degree), so every
-  // candidate is screened, best first.
+  // angle 0 while holding its grasp. Cheap (one IK per degree); screened
+  // best first until max_candidates pass.
+  const std::vector<GraspingPosture> selected = candidates;
   StageReport cs{"pivot_reachable"};
   t0 = Clock::now();
   {
     std::vector<GraspingPosture> connected;
     for (const auto& c : candidates) {
+      // Only as many as the motion stage tries, and the posture where the
+      // object stands (tried last, without a pivot).
+      if (connected.size() >= P.max_candidates && std::abs(c.object_angle) > 1e-9) continue;
       ++cs.in;
       const PivotPath back = pivotFromCurrentAngle(*ctx.ik, setup, c, P.pivot_step);
       if (!back.track.solved()) {
@@ -357,64 +349,153 @@ PlanResult planPregraspRotate(PregraspContext& ctx) {
   cs.out = candidates.size();
   cs.ms = msSince(t0);
   result.stages.push_back(cs);
-  if (candidates.empty()) return fail("unreachable handle: no grasping posture can be pivoted into; " + describe(cs));
 
   // Best first: refine (§IV-A), then the motion; the first that moves wins.
+  // `frames` and `setup` are those of the handle grasp: the object where it
+  // stands, or where a turning grasp left it (turned by `turned`).
   StageReport rs{"posture_refinement"};
   MotionStages st;
   std::optional<PivotMotion> found;
   PregraspResult chosen;
   std::string last_why;
-  const std::size_t tries = std::min(candidates.size(), P.max_candidates);
-  for (std::size_t k = 0; k < tries && !found; ++k) {
-    t0 = Clock::now();
+  auto refineAndMove = [&](const PivotFrames& frames, const PivotSetup& s, const PregraspOptions& o,
+                           const GraspingPosture& start, const Eigen::VectorXd* from) {
+    auto t = Clock::now();
     ++rs.in;
     PregraspResult refined;
     {
       WorldGuard guard(world);
+      world.setObjectPose(ctx.object.name, frames.X_W_object0);
       chk.setGripperWidth(gripper.max_width);
       chk.setIgnored({object_body});
       chk.setMargin(0.0);
-      refined = refinePregraspPosture(*ctx.ik, setup, po, candidates[k], admissible);
+      refined = refinePregraspPosture(*ctx.ik, s, o, start, admissible);
       chk.setIgnored({});
     }
-    rs.ms += msSince(t0);
+    rs.ms += msSince(t);
     if (!refined.refined) {
       rs.reject(refined.reason.empty() ? "refinement found no posture" : refined.reason);
-      continue;
+      return;
     }
     ++rs.out;
     const GraspingPosture& target = *refined.refined;
     const GripperGrasp& grasp = *handles.grasps.at(target.grasp_index);
-    found = planMotion(ctx, f, target, handles.X_object_tool.at(target.grasp_index), grasp.width, st, last_why);
+    WorldGuard guard(world);
+    world.setObjectPose(ctx.object.name, frames.X_W_object0);
+    found = planMotion(ctx, frames, target, handles.X_object_tool.at(target.grasp_index), grasp.width, st, last_why,
+                       from);
     if (found) chosen = std::move(refined);
+  };
+  const std::size_t tries = std::min(candidates.size(), P.max_candidates);
+  for (std::size_t k = 0; k < tries && !found; ++k) refineAndMove(f, setup, po, candidates[k], nullptr);
+  // Grasping the handle where it stands (no pivot) before any turning grasp,
+  // even when its margin ranks it below the postures tried.
+  for (std::size_t k = tries; k < candidates.size() && !found; ++k) {
+    if (std::abs(candidates[k].object_angle) < 1e-9) refineAndMove(f, setup, po, candidates[k], nullptr);
+  }
+  std::string direct_why;
+  if (!found) {
+    direct_why = candidates.empty() ? "no grasping posture can be pivoted into; " + describe(cs)
+                 : last_why.empty() ? describe(rs)
+                                    : last_why + " (best of " + std::to_string(tries) + " grasping postures tried)";
+  }
+
+  // No handle grasp can start the pivot where the object stands: a turning
+  // grasp turns it first to an angle θ* at which a handle posture of the
+  // global selection is reachable and liftable (margin ≥ 0), best posture
+  // first, the fewest degrees turned on a tie.
+  std::vector<TurnMotion> turns;
+  double turned = 0.0;
+  TurningStages ts;
+  std::string turning_why;
+  if (!found) {
+    const std::vector<std::size_t> turning_ids = turningGrasps(ctx, handles.grasps, ts.grasps);
+    std::vector<GraspingPosture> targets;
+    for (const auto& c : selected) {
+      if (c.payload_margin_kg >= 0.0 && std::abs(c.object_angle) > 1e-9) targets.push_back(c);
+    }
+    std::stable_sort(targets.begin(), targets.end(), [](const GraspingPosture& x, const GraspingPosture& y) {
+      if (x.cost != y.cost) return x.cost < y.cost;
+      return std::abs(x.object_angle) < std::abs(y.object_angle);
+    });
+    if (targets.empty()) turning_why = "no liftable handle posture at any sampled angle to turn to";
+    const std::size_t turn_tries = std::min(targets.size(), P.max_candidates);
+    for (std::size_t k = 0; k < turn_tries && !found; ++k) {
+      const double theta = targets[k].object_angle;
+      std::string why;
+      bool unreachable = false;
+      std::optional<std::vector<TurnMotion>> t = planTurns(ctx, f, turning_ids, theta, ts, why, unreachable);
+      if (!t) {
+        if (turning_why.empty()) turning_why = why;
+        if (unreachable) break;  // no turning grasp can even be taken where the object stands
+        continue;
+      }
+      PivotFrames f2 = f;
+      f2.X_base_object0 = rotatedAboutPivot(f.X_base_object0, f.pivot_base, theta);
+      f2.X_W_object0 = f.X_W_base * f2.X_base_object0;
+      PivotSetup s2 = setup;
+      s2.X_base_object = f2.X_base_object0;
+      PregraspOptions o2 = po;
+      o2.angle_min = po.angle_min - theta;
+      o2.angle_max = po.angle_max - theta;
+      GraspingPosture start = targets[k];
+      start.object_angle = 0.0;
+      const Eigen::VectorXd from = t->back().retreat.back();
+      refineAndMove(f2, s2, o2, start, &from);
+      if (found) {
+        turns = std::move(*t);
+        turned = theta;
+      } else if (turning_why.empty()) {
+        turning_why = "after turning " + fixed(degrees(theta), 1) + " deg: " + last_why;
+      }
+    }
+  }
+  for (StageReport* s : {&ts.grasps, &ts.reach, &ts.pivot, &ts.retreat, &ts.path}) {
+    if (s->in > 0) result.stages.push_back(*s);
   }
   for (StageReport* s : {&rs, &st.pivot, &st.reach, &st.approach_path, &st.lift, &st.retreat, &st.home}) {
     if (s->in > 0) result.stages.push_back(*s);
   }
   if (!found) {
-    return fail(last_why.empty() ? describe(rs)
-                                 : last_why + " (best of " + std::to_string(tries) + " grasping postures tried)");
+    if (direct_why.rfind("unreachable handle: ", 0) == 0) direct_why.erase(0, 20);
+    return fail("unreachable handle: " + direct_why + "; turning grasp: " +
+                (turning_why.empty() ? std::string("none tried") : turning_why));
   }
 
   const GraspingPosture& target = *chosen.refined;
   const GripperGrasp& grasp = *handles.grasps.at(target.grasp_index);
+  const double end_angle = turned + target.object_angle;
   Plan plan;
   plan.task = "pregrasp_rotate";
   plan.object = ctx.object.name;
   plan.support = top->body;
   plan.X_object_tool = handles.X_object_tool.at(target.grasp_index);
   plan.grasp_width = grasp.width;
-  plan.X_W_place = f.X_W_base * rotatedAboutPivot(f.X_base_object0, f.pivot_base, target.object_angle);
+  plan.X_W_place = f.X_W_base * rotatedAboutPivot(f.X_base_object0, f.pivot_base, end_angle);
   plan.q_grasp = found->pivot.back();
   plan.q_place = found->pivot.back();
-  plan.object_angle = target.object_angle;
+  plan.object_angle = end_angle;
   plan.pivot_point = f.pivot_W;
-  plan.initial_object_angle = chosen.initial ? chosen.initial->object_angle : target.object_angle;
+  plan.initial_object_angle = turned + (chosen.initial ? chosen.initial->object_angle : target.object_angle);
   plan.refinement_steps = static_cast<int>(chosen.steps.size());
+  plan.turned_angle = turned;
+  for (const TurnMotion& t : turns) plan.turning_grasps.push_back(t.grasp_id);
   setPayloadMargin(ctx.model, ctx.object, plan.X_object_tool, plan.q_grasp, plan);
   const double v = motion.params.velocity_scale;
   plan.actions.push_back({"open", twin::GripperCommand{twin::GripperCommand::Kind::open, gripper.max_width, ""}});
+  for (const TurnMotion& t : turns) {
+    plan.actions.push_back({"turn_preshape", twin::GripperCommand{twin::GripperCommand::Kind::open, t.opening, ""}});
+    plan.actions.push_back({"turn_approach", timedTrajectory(motion, t.approach, v)});
+    plan.actions.push_back(
+        {"turn_grasp", twin::GripperCommand{twin::GripperCommand::Kind::close, t.width, ctx.object.name}});
+    twin::JointTrajectory turn = timedTrajectory(motion, t.pivot, P.pivot_velocity_scale);
+    turn.held_object_on_support = true;
+    plan.actions.push_back({"turn", std::move(turn)});
+    plan.actions.push_back(
+        {"turn_release", twin::GripperCommand{twin::GripperCommand::Kind::open, t.opening, ctx.object.name}});
+    plan.actions.push_back({"turn_retreat", timedTrajectory(motion, t.retreat, v)});
+    plan.actions.push_back({"turn_open", twin::GripperCommand{twin::GripperCommand::Kind::open, gripper.max_width, ""}});
+  }
   plan.actions.push_back({"approach", timedTrajectory(motion, found->approach, v)});
   plan.actions.push_back({"grasp", twin::GripperCommand{twin::GripperCommand::Kind::close, grasp.width, ctx.object.name}});
   twin::JointTrajectory turn = timedTrajectory(motion, found->pivot, P.pivot_velocity_scale);

@@ -43,6 +43,7 @@ struct PregraspContext {
   const RobotModel& model;
   const PandaIk* ik;
   std::string ik_missing;  ///< why ik is null
+  GripperGeometry gripper{};  ///< the hand's box model (turning grasps must clear the support with it)
 };
 
 [[nodiscard]] PlanResult planPregraspRotate(PregraspContext& ctx);

@@ -4,6 +4,7 @@
 #include <tandem/behaviors/sequencer.hpp>
 #include <tandem/behaviors/task_config.hpp>
 #include <tandem/hw/twin_driver.hpp>
+#include <tandem/planner/planner.hpp>
 #include <tandem/twin/input_error.hpp>
 #include <tandem_test/scene_fixtures.hpp>
 
@@ -11,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace tandem::behaviors {
@@ -154,6 +156,106 @@ TEST(PregraspInsertion, HandleFacingAwayFailsDirectlyAndTheInsertedRotationSaysW
   // Nothing moved: the rotation was never executed.
   EXPECT_LE((driver.observe().observation.objects.at("kettle").translation() - before.translation()).norm(), 1e-3);
   EXPECT_FALSE(report.success);
+}
+
+
+/// The signed turn (rad) about world z from orientation A to B.
+double yawChange(const twin::Pose& A, const twin::Pose& B) {
+  const Eigen::Matrix3d R = B.linear() * A.linear().transpose();
+  return std::atan2(R(1, 0), R(0, 0));
+}
+
+// The handle faces away (kettle_sweep.yaml turned 180°): the plan turns the
+// kettle by a turning grasp first. The twin executes it with physics; the
+// kettle's yaw after the turning pivot and release is the planned θ*, then
+// it is held by its handle and lifted off the table.
+TEST(PregraspTurning, TwinTurnsTheKettleByTheTurningGraspThenLiftsItByTheHandle) {
+  twin::Scenario s = kettleScenario("scenarios/kettle_sweep.yaml");
+  twin::ObjectSpec& kettle = s.scene.objects.at(0);
+  ASSERT_EQ(kettle.name, "kettle");
+  const Eigen::Vector3d com_W = kettle.pose * kettle.com;
+  kettle.pose = Eigen::Translation3d(com_W) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()) *
+                Eigen::Translation3d(-com_W) * kettle.pose;
+  hw::TwinDriver driver(s.scene);
+  planner::Planner planner(s.scene);
+  planner::TaskRequest request;
+  request.task = "pregrasp_rotate";
+  request.object = "kettle";
+  request.seed = s.seed;
+  const planner::PlanResult result = planner.plan(request, twin::World(s.scene));
+  ASSERT_TRUE(result.ok()) << result.reason;
+  const planner::Plan& plan = *result.plan;
+  ASSERT_FALSE(plan.turning_grasps.empty());
+  ASSERT_GT(std::abs(plan.turned_angle), 90.0 * kDeg);
+
+  const twin::Pose start = driver.observe().observation.objects.at("kettle");
+  const double table_z = start.translation().z();
+  std::size_t turns_released = 0;
+  bool lifted = false;
+  for (const auto& action : plan.actions) {
+    const hw::Status st = std::holds_alternative<twin::JointTrajectory>(action.command)
+                              ? driver.execute(std::get<twin::JointTrajectory>(action.command))
+                              : driver.gripper(std::get<twin::GripperCommand>(action.command));
+    ASSERT_TRUE(st.ok()) << action.name << ": " << st.message;
+    const auto obs = driver.observe().observation;
+    const twin::Pose now = obs.objects.at("kettle");
+    if (action.name == "turn_retreat" && ++turns_released == plan.turning_grasps.size()) {
+      // Tolerance: the turning grasp holds the kettle about 12 cm from its
+      // pivot; the grasp spring's lag (≈ 1 mm) and the table's friction
+      // (≈ 1 mm, see tests/hw/test_twin_pivot.cpp) are under 1°, and the
+      // release lets it settle; 3° as for the handle pivot (−68.27° observed
+      // for −68.36° planned there).
+      EXPECT_NEAR(yawChange(start, now), plan.turned_angle, 3.0 * kDeg);
+      EXPECT_FALSE(obs.held_object.has_value());
+      EXPECT_LE((now * kettle.com - start * kettle.com).head<2>().norm(), 0.01) << "the turn moved the pivot";
+      EXPECT_TRUE(driver.simulatedWorld().restingOn("kettle").has_value());
+    }
+    if (action.name == "lift_off") {
+      lifted = true;
+      EXPECT_EQ(obs.held_object, std::optional<std::string>("kettle"));
+      EXPECT_NEAR(now.translation().z() - table_z, request.pregrasp_rotate.lift_off_height, 0.01);
+      EXPECT_FALSE(driver.simulatedWorld().restingOn("kettle").has_value()) << "not lifted off the table";
+      EXPECT_NEAR(std::remainder(yawChange(start, now) - plan.object_angle, 2 * M_PI), 0.0, 3.0 * kDeg);
+      // Held by its handle: the gripper's TCP is at the plan's handle grasp
+      // on the kettle as it is now (within the grasp spring's few mm), and
+      // that grasp is out on the handle, > 11 cm from the pivot axis.
+      const twin::Pose X_W_tcp = driver.simulatedWorld().linkPose(s.scene.robot.arm_tip_link) * s.scene.robot.tool_offset;
+      const twin::Pose X_W_grasp = now * plan.X_object_tool;
+      EXPECT_LT((X_W_tcp.translation() - X_W_grasp.translation()).norm(), 0.005);
+      EXPECT_GT((X_W_grasp.translation() - now * kettle.com).head<2>().norm(), 0.11);
+    }
+  }
+  EXPECT_EQ(turns_released, plan.turning_grasps.size());
+  EXPECT_TRUE(lifted);
+}
+
+
+// The same plan as a sequence step: the report's plan says which turning
+// grasps turned the kettle and by how much, and the step's pivot is the
+// whole turn (turning grasp and handle pivot), measured on the twin.
+TEST(PregraspTurning, StepReportNamesTheTurningGraspAndTheDegreesTurned) {
+  twin::Scenario s = kettleScenario("scenarios/kettle_sweep.yaml");
+  twin::ObjectSpec& kettle = s.scene.objects.at(0);
+  const Eigen::Vector3d com_W = kettle.pose * kettle.com;
+  kettle.pose = Eigen::Translation3d(com_W) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()) *
+                Eigen::Translation3d(-com_W) * kettle.pose;
+  hw::TwinDriver driver(s.scene);
+  Sequencer seq(s, driver);
+  const RunReport report = seq.run();
+  ASSERT_EQ(report.steps.size(), 1u);
+  const StepReport& step = report.steps[0];
+  ASSERT_EQ(step.status, StepStatus::succeeded) << step.reason;
+  ASSERT_TRUE(step.plan.has_value());
+  ASSERT_FALSE(step.plan->turning_grasps.empty());
+  ASSERT_TRUE(step.pivot.has_value());
+  EXPECT_NEAR(std::remainder(step.pivot->observed_angle - step.pivot->planned_angle, 2 * M_PI), 0.0, 3.0 * kDeg);
+  EXPECT_NEAR(step.pivot->planned_angle, step.plan->object_angle, 1e-12);
+  const nlohmann::json j = nlohmann::json::parse(reportJson(report));
+  const auto& jp = j["steps"][0]["plan"];
+  EXPECT_NEAR(jp["turned_angle_deg"].get<double>(), step.plan->turned_angle / kDeg, 1e-9);
+  EXPECT_EQ(jp["turning_grasps"].get<std::vector<std::size_t>>(), step.plan->turning_grasps);
+  const auto& actions = jp["actions"];
+  EXPECT_NE(std::find(actions.begin(), actions.end(), "turn"), actions.end());
 }
 
 }  // namespace

@@ -8,7 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
+#include <stdexcept>
 
 namespace {
 
@@ -110,6 +112,31 @@ TEST(HandleGrasps, BadObjectsThrowNamingTheProblem) {
   HandleGraspOptions bad;
   bad.min_back_fraction = 0.0;
   EXPECT_THROW((void)handleGraspIndices(kettle(), kettleGrasps(), GripperGeometry{}, bad), std::invalid_argument);
+}
+
+// The support check turning grasps share with the handle grasps: a hand from
+// straight above the kettle's lid clears the table; the same hand lowered
+// until its fingertips (1 cm past the TCP) are under the kettle's base does
+// not; an object without a mesh throws, naming it.
+TEST(HandClearsSupport, AHandAboveTheLidClearsTheTableAndOneBelowTheBaseDoesNot) {
+  const ObjectSpec k = kettle();
+  GripperGeometry gripper;
+  GripperGrasp top;
+  top.width = 0.03;
+  top.X_object_tool = Eigen::Translation3d(0.0, 0.0, 0.20) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());
+  EXPECT_TRUE(handClearsSupport(k, top, gripper));
+  GripperGrasp low = top;
+  // TCP 4 mm above the base: the fingertips reach 6 mm below it.
+  low.X_object_tool.translation().z() = 0.004;
+  EXPECT_FALSE(handClearsSupport(k, low, gripper));
+  ObjectSpec bare = k;
+  bare.mesh.reset();
+  try {
+    (void)handClearsSupport(bare, top, gripper);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'kettle' has no mesh"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ScenePivotSetup, PlacesTheKettleAndItsPivotInTheArmBaseFrame) {

@@ -1,11 +1,14 @@
 // The pivot of a handled object about the vertical through its pivot point:
 // every IK point holds the handle grasp exactly and keeps the pivot fixed.
 #include <tandem/planner/pivot_path.hpp>
+#include <tandem/planner/pivot_reach.hpp>
 #include <tandem_test/pivot_fixtures.hpp>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+#include <stdexcept>
 
 namespace tandem::planner {
 namespace {
@@ -126,6 +129,75 @@ TEST(TrackStraightLine, RejectsANonPositiveStep) {
   EXPECT_THROW((void)trackStraightLine(k.ik, twin::Pose::Identity(), twin::Pose::Identity(),
                                        Eigen::VectorXd::Zero(7), [](const Eigen::VectorXd&) { return true; }, 0.0),
                std::invalid_argument);
+}
+
+
+// A turning grasp from straight above, on the pivot axis (Chang & Pollard
+// §III-B-1): turning the object turns only the wrist. Every IK point holds
+// the grasp exactly, joint 7 turns by minus the object's turn, and joints
+// 1–6 stay where they are.
+TEST(TurningPivot, AGraspFromAboveOnTheAxisTurnsTheWristAlone) {
+  tandem_test::KettlePivot k;
+  const Eigen::Vector3d axis_object = k.X_base_object0.inverse() * k.pivot_base;
+  const twin::Pose X_object_tool = Eigen::Translation3d(axis_object.x(), axis_object.y(), 0.20) *
+                                   Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());
+  const twin::Pose X_base_tool0 = k.X_base_object0 * X_object_tool;
+  // A start with room for joint 7 to turn +60°.
+  std::optional<Eigen::VectorXd> q0;
+  for (double q7 = -2.0; q7 <= 0.0 && !q0; q7 += 0.1) {
+    const auto sols = k.ik.solve(X_base_tool0, q7);
+    if (!sols.empty()) q0 = sols.front();
+  }
+  ASSERT_TRUE(q0.has_value()) << "no IK solution above the kettle";
+  const double turn = -60.0 * kDeg;
+  const PivotPath p = turningPivot(k.ik, k.X_base_object0, k.pivot_base, X_object_tool, 0.0, turn, *q0, 1.0 * kDeg);
+  ASSERT_TRUE(p.track.solved()) << p.track.reason;
+  ASSERT_EQ(p.angles.size(), p.track.waypoints.size());
+  EXPECT_NEAR(p.angles.back(), turn, 1e-12);
+  double worst_position = 0.0, worst_orientation = 0.0, worst_arm = 0.0;
+  for (std::size_t i = 0; i < p.track.waypoints.size(); ++i) {
+    const Eigen::VectorXd& q = p.track.waypoints[i];
+    const twin::Pose X_tool = k.model.chain().toolPose(q);
+    const twin::Pose X_want = rotatedAboutPivot(k.X_base_object0, k.pivot_base, p.angles[i]) * X_object_tool;
+    worst_position = std::max(worst_position, (X_tool.translation() - X_want.translation()).norm());
+    worst_orientation = std::max(worst_orientation, Eigen::AngleAxisd(X_want.linear().transpose() * X_tool.linear()).angle());
+    worst_arm = std::max(worst_arm, (q.head<6>() - q0->head<6>()).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LE(worst_position, 1e-6);
+  EXPECT_LE(worst_orientation, 1e-6);
+  EXPECT_LE(worst_arm, 1e-6);
+  EXPECT_NEAR(p.track.waypoints.back()[6] - (*q0)[6], -turn, 1e-6);
+  EXPECT_THROW((void)turningPivot(k.ik, k.X_base_object0, k.pivot_base, X_object_tool, 0.0, turn, q0->head<6>(),
+                                  1.0 * kDeg),
+               std::invalid_argument);
+  EXPECT_THROW((void)turningPivot(k.ik, k.X_base_object0, k.pivot_base, X_object_tool, 0.0, turn, *q0, 0.0),
+               std::invalid_argument);
+}
+
+
+// The straight approach the task and the sweep share: from the grasp back
+// along the tool's −z to the pre-grasp, each IK point on the line; a validity
+// that rejects every state stops it with a collision.
+TEST(ApproachToGrasp, RunsFromTheGraspBackAlongTheApproachAxis) {
+  tandem_test::KettlePivot k;
+  const twin::Pose X_base_tool = k.X_base_object0 * Eigen::Translation3d(0.0, 0.0, 0.20) *
+                                 Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());
+  std::vector<Eigen::VectorXd> sols;
+  for (double q7 = -2.5; q7 <= 2.5 && sols.empty(); q7 += 0.1) sols = k.ik.solve(X_base_tool, q7);
+  ASSERT_FALSE(sols.empty()) << "no IK solution above the kettle";
+  const PoseTrackResult a = approachToGrasp(k.ik, X_base_tool, 0.10, sols.front(), {});
+  ASSERT_TRUE(a.solved()) << a.reason;
+  const Eigen::Vector3d pre = X_base_tool * Eigen::Vector3d(0.0, 0.0, -0.10);
+  EXPECT_LE((k.model.chain().toolPose(a.waypoints.front()).translation() - X_base_tool.translation()).norm(), 1e-6);
+  EXPECT_LE((k.model.chain().toolPose(a.waypoints.back()).translation() - pre).norm(), 1e-6);
+  for (const auto& q : a.waypoints) {
+    const Eigen::Vector3d p = k.model.chain().toolPose(q).translation();
+    const Eigen::Vector3d d = p - X_base_tool.translation();
+    EXPECT_LE((d - d.dot(X_base_tool.linear().col(2)) * X_base_tool.linear().col(2)).norm(), 1e-6);
+  }
+  const PoseTrackResult blocked =
+      approachToGrasp(k.ik, X_base_tool, 0.10, sols.front(), [](const Eigen::VectorXd&) { return false; });
+  EXPECT_EQ(blocked.status, PoseTrackStatus::collision);
 }
 
 }  // namespace

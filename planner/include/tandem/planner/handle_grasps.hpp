@@ -42,4 +42,13 @@ struct HandleGraspOptions {
                                                           const GripperGeometry& gripper,
                                                           const HandleGraspOptions& options = {});
 
+/// Whether the whole hand of `grasp` (palm and both fingers, gripperBoxes,
+/// opened to its width plus options.opening_clearance, capped at the
+/// gripper's max_opening) stays options.support_clearance above the support
+/// plane, the object's lowest point along V_T. Turning about the vertical
+/// keeps it so at every angle. Throws std::invalid_argument when the object
+/// has no mesh.
+[[nodiscard]] bool handClearsSupport(const twin::ObjectSpec& object, const GripperGrasp& grasp,
+                                     const GripperGeometry& gripper, const HandleGraspOptions& options = {});
+
 }  // namespace tandem::planner

@@ -23,4 +23,31 @@ namespace tandem::planner {
                                               const GraspingPosture& posture, double pivot_step,
                                               const StateValidity& valid = {});
 
+/// The straight approach to a grasp, planned backwards: the tool from
+/// X_base_tool (the grasp, chain base frame) back `approach_distance` m along
+/// its own −z to the pre-grasp, the first waypoint the IK of X_base_tool
+/// nearest q_grasp (dim 7), q7 held. The pregrasp_rotate task's reach check
+/// for the handle and for a turning grasp, and the `--sweep` direct-grasp
+/// check: `valid` decides with the gripper open and the object where it
+/// stands. On success the waypoints run grasp → pre-grasp.
+[[nodiscard]] PoseTrackResult approachToGrasp(const PandaIk& ik, const twin::Pose& X_base_tool,
+                                              double approach_distance, const Eigen::VectorXd& q_grasp,
+                                              const StateValidity& valid);
+
+/// A turning pivot (Chang & Pollard §III-B-1: the object adjusted on its
+/// support by a contact other than the lifting grasp): the object at
+/// X_base_object0 (angle 0) turned from angle_from to angle_to (rad) about
+/// the vertical through pivot_base (chain base frame), held by X_object_tool,
+/// from q_start (the IK at angle_from). Joint 7 turns with the object: it is
+/// scheduled from q_start[6] to q_start[6] − s·(angle_to − angle_from), s the
+/// tool's approach axis against the downward vertical (1 for a grasp from
+/// straight above, whose wrist alone turns the object), and held when that
+/// schedule fails; one IK point every `pivot_step` rad. Throws
+/// std::invalid_argument on a q_start that is not dim 7 or a non-positive
+/// pivot_step.
+[[nodiscard]] PivotPath turningPivot(const PandaIk& ik, const twin::Pose& X_base_object0,
+                                     const Eigen::Vector3d& pivot_base, const twin::Pose& X_object_tool,
+                                     double angle_from, double angle_to, const Eigen::VectorXd& q_start,
+                                     double pivot_step, const StateValidity& valid = {});
+
 }  // namespace tandem::planner

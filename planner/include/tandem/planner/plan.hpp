@@ -53,6 +53,11 @@ struct Plan {
   /// pregrasp_rotate: the grasping posture the optimizer chose before refinement (rad), and after.
   double initial_object_angle{0.0};
   int refinement_steps{0};      ///< gradient steps of the refinement
+  /// pregrasp_rotate: the turning grasps (indices into the object's gripper
+  /// grasps, ObjectKnowledge::grasps), one per turn, that turned the object
+  /// before the handle grasp; empty when the handle was grasped where it stood.
+  std::vector<std::size_t> turning_grasps;
+  double turned_angle{0.0};     ///< rad: the turn by the turning grasps (θ*), part of object_angle
 };
 
 enum class PlanStatus { success, infeasible };

@@ -61,8 +61,14 @@ struct PregraspRotateParams {
   double pivot_velocity_scale{0.2};  ///< fraction of the joint velocity limits while pivoting
   double lift_off_height{0.03};      ///< m: the vertical lift-off checked at the grasping posture
   /// Grasping postures (best per sampled angle, best first) refined and
-  /// tried with the motion before the task gives up.
-  std::size_t max_candidates{6};
+  /// tried with the motion before a turning grasp is tried, and the angles
+  /// θ* a turning grasp may turn the object to (12: the payload and joint-2
+  /// kettle sweeps, scenarios/kettle_sweep.yaml, need up to that many).
+  std::size_t max_candidates{12};
+  // Turning grasps (Chang & Pollard §III-B-1): when no handle grasp can start
+  // the pivot where the object stands, another grasp turns it first.
+  std::size_t max_turns{3};            ///< turns (regrasps) of the turning grasp at most, each an equal share
+  std::size_t max_turning_grasps{12};  ///< turning grasps tried per turn, best score first
   MotionParams motion;               ///< approach distance, speeds, clearances
 };
 
