@@ -7,6 +7,7 @@ tandem_add_module(planner
     src/cartesian_path.cpp
     src/collision_aware_ik.cpp
     src/collision_checker.cpp
+    src/constraint_hierarchy.cpp
     src/dynamics.cpp
     src/effort_level.cpp
     src/gripper_grasps.cpp
