@@ -174,31 +174,29 @@ void BM_ExpensiveIkCheck(benchmark::State& state) {
 }
 BENCHMARK(BM_ExpensiveIkCheck)->Unit(benchmark::kMicrosecond);
 
-void BM_HierarchySearch(benchmark::State& state) {
+// Runs `search` (hierarchySearch or flatSearch) on the instance per
+// iteration and reports its expensive checks.
+template <class Search>
+void runSearch(benchmark::State& state, Search search) {
   const Instance inst;
   const tp::Task<Pick> task = inst.task();
   const tp::SearchOptions<Pick> options = inst.options();
   std::size_t checks = 0;
   for (auto _ : state) {
-    auto r = tp::hierarchySearch(task, options);
+    auto r = search(task, options);
     checks = r.report.expensive_checks;
     benchmark::DoNotOptimize(r);
   }
   state.counters["expensive_checks"] = static_cast<double>(checks);
 }
+
+void BM_HierarchySearch(benchmark::State& state) {
+  runSearch(state, [](const auto& task, const auto& options) { return tp::hierarchySearch(task, options); });
+}
 BENCHMARK(BM_HierarchySearch)->Unit(benchmark::kMillisecond);
 
 void BM_FlatSearch(benchmark::State& state) {
-  const Instance inst;
-  const tp::Task<Pick> task = inst.task();
-  const tp::SearchOptions<Pick> options = inst.options();
-  std::size_t checks = 0;
-  for (auto _ : state) {
-    auto r = tp::flatSearch(task, options);
-    checks = r.report.expensive_checks;
-    benchmark::DoNotOptimize(r);
-  }
-  state.counters["expensive_checks"] = static_cast<double>(checks);
+  runSearch(state, [](const auto& task, const auto& options) { return tp::flatSearch(task, options); });
 }
 BENCHMARK(BM_FlatSearch)->Unit(benchmark::kMillisecond);
 

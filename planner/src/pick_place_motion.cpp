@@ -5,6 +5,7 @@
 #include <tandem/planner/motion_planner.hpp>
 #include <tandem/planner/time_parametrization.hpp>
 
+#include <algorithm>
 #include <chrono>
 
 namespace tandem::planner::detail {
@@ -114,12 +115,6 @@ std::optional<std::vector<Eigen::VectorXd>> freeArmPath(MotionContext& ctx, cons
   chk.setIgnored({});
   chk.setMargin(0.0);
   return freeSpacePath(ctx, from, to, salt, stage, failure);
-}
-
-/// Joins a path and a segment that starts where the path ends.
-std::vector<Eigen::VectorXd> joined(std::vector<Eigen::VectorXd> path, const std::vector<Eigen::VectorXd>& next) {
-  for (std::size_t k = path.empty() ? 0 : 1; k < next.size(); ++k) path.push_back(next[k]);
-  return path;
 }
 
 }  // namespace
@@ -296,6 +291,16 @@ std::vector<twin::PlanAction> buildActions(const MotionContext& ctx, const PickM
   actions.push_back({"retreat", traj(place.retreat_segment)});
   if (!place.return_path.empty()) actions.push_back({"return", traj(place.return_path)});
   return actions;
+}
+
+std::vector<Eigen::VectorXd> reversed(std::vector<Eigen::VectorXd> path) {
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+std::vector<Eigen::VectorXd> joined(std::vector<Eigen::VectorXd> path, const std::vector<Eigen::VectorXd>& next) {
+  for (std::size_t k = path.empty() ? 0 : 1; k < next.size(); ++k) path.push_back(next[k]);
+  return path;
 }
 
 }  // namespace tandem::planner::detail

@@ -112,4 +112,12 @@ struct PlaceMotion {
 [[nodiscard]] std::vector<twin::PlanAction> buildActions(const MotionContext& ctx, const PickMotion& pick,
                                                          const PlaceMotion& place);
 
+/// A joint path backwards (the retreat along an approach's waypoints).
+[[nodiscard]] std::vector<Eigen::VectorXd> reversed(std::vector<Eigen::VectorXd> path);
+
+/// `path` followed by `next`, which starts where `path` ends (that
+/// configuration is kept once).
+[[nodiscard]] std::vector<Eigen::VectorXd> joined(std::vector<Eigen::VectorXd> path,
+                                                  const std::vector<Eigen::VectorXd>& next);
+
 }  // namespace tandem::planner::detail

@@ -68,16 +68,6 @@ HandleGrasps handleGrasps(const PregraspContext& ctx, StageReport& stage) {
   return h;
 }
 
-std::vector<Eigen::VectorXd> reversed(std::vector<Eigen::VectorXd> v) {
-  std::reverse(v.begin(), v.end());
-  return v;
-}
-
-std::vector<Eigen::VectorXd> joined(std::vector<Eigen::VectorXd> path, const std::vector<Eigen::VectorXd>& next) {
-  for (std::size_t k = path.empty() ? 0 : 1; k < next.size(); ++k) path.push_back(next[k]);
-  return path;
-}
-
 std::string describe(const StageReport& s) {
   std::ostringstream out;
   out << "stage '" << s.name << "' kept " << s.out << " of " << s.in;

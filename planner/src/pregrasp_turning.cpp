@@ -33,16 +33,6 @@ std::string degrees(double rad) {
   return s.str();
 }
 
-std::vector<Eigen::VectorXd> reversed(std::vector<Eigen::VectorXd> v) {
-  std::reverse(v.begin(), v.end());
-  return v;
-}
-
-std::vector<Eigen::VectorXd> joined(std::vector<Eigen::VectorXd> path, const std::vector<Eigen::VectorXd>& next) {
-  for (std::size_t k = path.empty() ? 0 : 1; k < next.size(); ++k) path.push_back(next[k]);
-  return path;
-}
-
 /// q7 spacing of the IK starts tried for one turning grasp (rad), and how
 /// many of them (nearest the previous configuration first).
 constexpr double kStartStep = 0.2;
