@@ -29,6 +29,7 @@ tandem_add_module(planner
     src/object_knowledge.cpp
     src/panda_ik.cpp
     src/payload_margin.cpp
+    src/plan_annotations.cpp
     src/planner.cpp
     src/robot_model.cpp
     src/robot_workspace.cpp

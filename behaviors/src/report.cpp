@@ -28,15 +28,30 @@ json stage(const planner::StageReport& s) {
 }
 
 json optionalNumber(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+json optionalDegrees(const std::optional<double>& rad) { return rad ? json(*rad * 180.0 / M_PI) : json(nullptr); }
+json nameOrNull(const std::string& name) { return name.empty() ? json(nullptr) : json(name); }
 
-json step(const StepReport& s) {
+// Object poses with, for each object that has them, its front and top
+// vectors turned into the world (unit; ObjectSpec::front / ::top).
+json objectStates(const std::map<std::string, twin::Pose>& poses_W, const std::map<std::string, ObjectAxes>& axes) {
+  json j = poses(poses_W);
+  for (const auto& [name, X] : poses_W) {
+    const auto it = axes.find(name);
+    if (it == axes.end()) continue;
+    j[name]["front_world"] = vec((X.linear() * it->second.front).normalized());
+    j[name]["top_world"] = vec((X.linear() * it->second.top).normalized());
+  }
+  return j;
+}
+
+json step(const StepReport& s, const std::map<std::string, ObjectAxes>& axes) {
   json j = {{"index", s.index}, {"task", s.task},       {"object", s.object},   {"agent", s.agent},
             {"status", toString(s.status)}, {"reason", s.reason}, {"plan_ms", s.plan_ms}, {"execute_ms", s.execute_ms}};
   j["stages"] = json::array();
   for (const auto& st : s.stages) j["stages"].push_back(stage(st));
   j["plan"] = json_io::planJson(s);
   j["settle_motion"] = optionalNumber(s.settle_motion);
-  j["world_after"] = {{"objects", poses(s.world_after)}};
+  j["world_after"] = {{"objects", objectStates(s.world_after, axes)}};
   j["image"] = s.image;
   j["attempts"] = s.attempts;
   j["attempt_failures"] = s.attempt_failures;
@@ -73,8 +88,8 @@ json reportToJson(const RunReport& r) {
   json j = {{"scenario", r.scenario}, {"seed", r.seed}, {"success", r.success},
             {"expectations_met", r.expectations_met}};
   j["steps"] = json::array();
-  for (const auto& s : r.steps) j["steps"].push_back(step(s));
-  j["world_initial"] = {{"objects", poses(r.world_initial)}};
+  for (const auto& s : r.steps) j["steps"].push_back(step(s, r.object_axes));
+  j["world_initial"] = {{"objects", objectStates(r.world_initial, r.object_axes)}};
   j["humans"] = json::object();
   for (const auto& [name, h] : r.humans) {
     j["humans"][name] = {{"eye_xyz", vec(h.eye)},
@@ -162,10 +177,18 @@ json planJson(const StepReport& s) {
   for (const auto& a : p.actions) actions.push_back(a.name);
   return {{"support", p.support},
           {"place_pose", pose(p.X_W_place)},
-          {"grasp", {{"X_object_tool", pose(p.X_object_tool)}, {"width", p.grasp_width}}},
+          {"grasp",
+           {{"id", p.grasp_index ? json(*p.grasp_index) : json(nullptr)},
+            {"center_offset_m", p.grasp_center_offset},
+            {"X_object_tool", pose(p.X_object_tool)},
+            {"width", p.grasp_width}}},
           {"q_grasp", std::vector<double>(p.q_grasp.data(), p.q_grasp.data() + p.q_grasp.size())},
           {"q_place", std::vector<double>(p.q_place.data(), p.q_place.data() + p.q_place.size())},
-          {"effort", p.effort},
+          {"effort", {{"see", nameOrNull(p.effort_see)}, {"reach", nameOrNull(p.effort_reach)}}},
+          {"visibility_score", optionalNumber(p.visibility_score)},
+          {"visible_fraction", optionalNumber(p.visible_fraction)},
+          {"front_angle_deg", optionalDegrees(p.front_angle)},
+          {"top_angle_deg", optionalDegrees(p.top_angle)},
           {"reach_distance", p.reach_distance},
           {"upright_error", p.upright_error},
           {"payload_margin_kg", p.payload_margin_kg ? json(*p.payload_margin_kg) : json(nullptr)},

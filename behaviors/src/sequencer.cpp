@@ -277,6 +277,7 @@ RunReport Sequencer::run(const SequencerCallbacks& callbacks, const ResumePoint&
   std::string error;
   const bool observed = observeAndSync(&error);
   report.world_initial = objectPoses(*belief_);
+  for (const auto& o : scenario_.scene.objects) report.object_axes[o.name] = {o.front, o.top};
   for (const auto& h : scenario_.scene.humans) {
     twin::HumanSpec spec = h;
     spec.pose = belief_->humanPose(h.name);

@@ -1,5 +1,6 @@
 #include <tandem/planner/planner.hpp>
 
+#include "plan_annotations.hpp"
 #include "tasks.hpp"
 
 #include <tandem/planner/knowledge_cache.hpp>
@@ -88,7 +89,9 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
   if (!needs_human) {
     detail::PregraspContext ctx{request, *object, knowledge(*object), motion, *model_, panda_ik_.get(), panda_ik_missing_,
                                 options_.gripper};
-    return detail::planPregraspRotate(ctx);
+    PlanResult result = detail::planPregraspRotate(ctx);
+    if (result.ok()) detail::annotatePlan(*result.plan, *object, knowledge(*object), nullptr);
+    return result;
   }
   twin::HumanSpec human = *human_spec;
   human.pose = belief.humanPose(human.name);
@@ -99,6 +102,7 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
   // sequencer's pre-grasp rotation threshold.
   if (result.ok()) {
     detail::setPayloadMargin(*model_, *object, result.plan->X_object_tool, result.plan->q_grasp, *result.plan);
+    detail::annotatePlan(*result.plan, *object, knowledge(*object), &human);
   }
   return result;
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -67,6 +68,48 @@ TEST(Report, JsonHoldsTheDocumentedKeys) {
   EXPECT_EQ(j["humans"]["alice"]["shoulders_xyz"].size(), 2u);
   EXPECT_NEAR(j["supports"]["table"]["top_z"].get<double>(), 0.74, 1e-12);
   EXPECT_NEAR(j["supports"]["table"]["box"][1].get<double>(), 1.2, 1e-12);
+}
+
+TEST(Report, JsonHoldsTheHumanPerspectiveFieldsAndWorldAxes) {
+  tb::RunReport r = sampleReport();
+  tandem::planner::Plan& p = *r.steps[0].plan;
+  p.effort_see = "head";
+  p.effort_reach = "arm";
+  p.visibility_score = 0.031;
+  p.visible_fraction = 0.75;
+  p.front_angle = 0.25;
+  p.top_angle = 0.5;
+  p.grasp_index = 7;
+  p.grasp_center_offset = 0.012;
+  r.object_axes["mug"] = {Eigen::Vector3d(2, 0, 0), Eigen::Vector3d(0, 0, 3)};  // any length
+  const nlohmann::json j = nlohmann::json::parse(tb::reportJson(r));
+  const auto& plan = j["steps"][0]["plan"];
+  EXPECT_EQ(plan["effort"]["see"], "head");
+  EXPECT_EQ(plan["effort"]["reach"], "arm");
+  EXPECT_NEAR(plan["visibility_score"].get<double>(), 0.031, 1e-12);
+  EXPECT_NEAR(plan["visible_fraction"].get<double>(), 0.75, 1e-12);
+  EXPECT_NEAR(plan["front_angle_deg"].get<double>(), 0.25 * 180.0 / M_PI, 1e-9);
+  EXPECT_NEAR(plan["top_angle_deg"].get<double>(), 0.5 * 180.0 / M_PI, 1e-9);
+  EXPECT_EQ(plan["grasp"]["id"], 7);
+  EXPECT_NEAR(plan["grasp"]["center_offset_m"].get<double>(), 0.012, 1e-12);
+  // The mug after the step is turned 0.5 rad about z: its front (x) is
+  // (cos 0.5, sin 0.5, 0) in the world and its top stays up, both unit.
+  const auto& mug = j["steps"][0]["world_after"]["objects"]["mug"];
+  EXPECT_NEAR(mug["front_world"][0].get<double>(), std::cos(0.5), 1e-12);
+  EXPECT_NEAR(mug["front_world"][1].get<double>(), std::sin(0.5), 1e-12);
+  EXPECT_NEAR(mug["top_world"][2].get<double>(), 1.0, 1e-12);
+  EXPECT_NEAR(j["world_initial"]["objects"]["mug"]["front_world"][0].get<double>(), 1.0, 1e-12);
+}
+
+TEST(Report, UnmeasuredHumanPerspectiveFieldsAreNull) {
+  const nlohmann::json j = nlohmann::json::parse(tb::reportJson(sampleReport()));
+  const auto& plan = j["steps"][0]["plan"];
+  EXPECT_TRUE(plan["effort"]["see"].is_null());
+  EXPECT_TRUE(plan["effort"]["reach"].is_null());
+  EXPECT_TRUE(plan["visibility_score"].is_null());
+  EXPECT_TRUE(plan["front_angle_deg"].is_null());
+  EXPECT_TRUE(plan["grasp"]["id"].is_null());
+  EXPECT_FALSE(j["steps"][0]["world_after"]["objects"]["mug"].contains("front_world"));  // no axes known
 }
 
 TEST(Report, WritesJsonAndHtmlIntoTheDirectory) {

@@ -1,4 +1,5 @@
 // The first make_accessible planner on the demo scene.
+#include <tandem/planner/alignment.hpp>
 #include <tandem/planner/mightability_map.hpp>
 #include <tandem/planner/planner.hpp>
 #include <tandem/twin/human_body.hpp>
@@ -217,4 +218,25 @@ TEST_F(MakeAccessibleTest, AKeptMapPlansAsAFreshOne) {
     EXPECT_EQ(moved_kept.plan->X_W_place.matrix(), moved_fresh.plan->X_W_place.matrix());
     EXPECT_EQ(moved_kept.plan->q_place, moved_fresh.plan->q_place);
   }
+}
+
+TEST_F(MakeAccessibleTest, ThePlanNamesItsGraspAndTheObjectsAlignmentFromTheEye) {
+  const tp::PlanResult r = planner_->plan(request("mug"), *world_);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  const tt::ObjectSpec& mug = *scenario_.scene.findObject("mug");
+  const tp::ObjectKnowledge& k = planner_->knowledge(mug);
+  ASSERT_TRUE(r.plan->grasp_index.has_value());
+  ASSERT_LT(*r.plan->grasp_index, k.grasps.size());
+  EXPECT_EQ(k.grasps[*r.plan->grasp_index].X_object_tool.matrix(), r.plan->X_object_tool.matrix());
+  EXPECT_NEAR(r.plan->grasp_center_offset, (r.plan->X_object_tool.translation() - mug.com).norm(), 1e-12);
+  // The angles are those of the placed mug seen from alice's eye.
+  const tt::HumanSpec& alice = *scenario_.scene.findHuman("alice");
+  const tp::AlignmentAngles a = tp::objectAlignment(mug, r.plan->X_W_place, tt::humanFrames(alice).X_W_eye);
+  ASSERT_TRUE(r.plan->front_angle.has_value() && r.plan->top_angle.has_value());
+  EXPECT_NEAR(*r.plan->front_angle, a.front_angle, 1e-12);
+  EXPECT_NEAR(*r.plan->top_angle, a.top_angle, 1e-12);
+  // Upright within 10°: the top is at most that far from the eye's up seen
+  // at the object, plus the line of sight's tilt (alice sits, the mug is low).
+  EXPECT_LT(*r.plan->top_angle, 60.0 * M_PI / 180.0);
+  EXPECT_FALSE(r.plan->visibility_score.has_value());  // make_accessible does not render
 }

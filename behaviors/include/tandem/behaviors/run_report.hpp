@@ -109,12 +109,20 @@ struct SupportSummary {
   std::optional<Eigen::Vector3d> box;  ///< full sizes for box supports
 };
 
+/// An object's front and top vectors in its own frame (ObjectSpec::front,
+/// ::top), for the report's world-frame vectors.
+struct ObjectAxes {
+  Eigen::Vector3d front{Eigen::Vector3d::UnitX()};
+  Eigen::Vector3d top{Eigen::Vector3d::UnitZ()};
+};
+
 struct RunReport {
   std::string scenario;
   std::uint64_t seed{0};
   bool success{false};
   std::vector<StepReport> steps;
   std::map<std::string, twin::Pose> world_initial;
+  std::map<std::string, ObjectAxes> object_axes;  ///< per object, from the scenario
   std::map<std::string, HumanSummary> humans;
   std::map<std::string, SupportSummary> supports;
   std::vector<ExpectationResult> expectations;

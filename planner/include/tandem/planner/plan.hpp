@@ -39,8 +39,22 @@ struct Plan {
 
   // Scores from the human's perspective.
   std::string effort;           ///< effort level at which the human sees and reaches it
+  /// The human's least effort to see and to reach the object where the plan
+  /// leaves it (effortName(Ability::see / ::reach, ...)); empty when the task
+  /// has no human or did not measure it.
+  std::string effort_see, effort_reach;
   double reach_distance{0.0};   ///< m, nearest shoulder to the object's centre of mass
   double upright_error{0.0};    ///< rad, top vector vs world up
+  /// Visibility score and visible fraction (visibility_score.hpp) of the
+  /// object where the plan leaves it, when the task rendered them.
+  std::optional<double> visibility_score, visible_fraction;
+  /// rad: the object's front (Φ) and top (θ) angles from the human's eye where
+  /// the plan leaves it (alignment.hpp); unset without a human.
+  std::optional<double> front_angle, top_angle;
+  /// The grasp's index in ObjectKnowledge::grasps (unset when the grasp is not
+  /// one of them), and its centre's distance from the centre of mass (m).
+  std::optional<std::size_t> grasp_index;
+  double grasp_center_offset{0.0};
 
   // Lifting capability (Chang & Pollard §IV-B) and pre-grasp rotation.
   /// kg: the payload margin at q_grasp with the object held (how much more
