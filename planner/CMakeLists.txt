@@ -19,6 +19,7 @@ tandem_add_module(planner
     src/kinematic_chain.cpp
     src/knowledge_cache.cpp
     src/make_accessible.cpp
+    src/place.cpp
     src/mesh_queries.cpp
     src/mightability_grid.cpp
     src/mightability_map.cpp

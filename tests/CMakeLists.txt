@@ -52,6 +52,7 @@ tandem_add_test_suite(tandem_planner_tests
   planner/test_numeric_ik.cpp
   planner/test_panda_ik.cpp
   planner/test_pivot_path.cpp
+  planner/test_place.cpp
   planner/test_pregrasp_sweep_agreement.cpp
   planner/test_pregrasp_posture.cpp
   planner/test_robot_model.cpp
@@ -84,6 +85,7 @@ tandem_add_test_suite(tandem_behaviors_tests
   behaviors/test_journal.cpp
   behaviors/test_twin_first.cpp
   behaviors/test_pregrasp_steps.cpp
+  behaviors/test_place_steps.cpp
 )
 
 # --- end-to-end: the CLI on scenario files -----------------------------------
@@ -94,6 +96,13 @@ add_test(NAME scenario.make_accessible_three
                  --out ${CMAKE_CURRENT_BINARY_DIR}/scenario_make_accessible_three)
 set_tests_properties(scenario.make_accessible_three PROPERTIES TIMEOUT 300)
 set_tests_properties(scenario.make_accessible_three PROPERTIES
+                     ENVIRONMENT "TANDEM_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/knowledge_cache")
+
+# place: the mug onto the box, the small box onto a region of the table.
+add_test(NAME scenario.place_on_box
+         COMMAND tandem run ${PROJECT_SOURCE_DIR}/scenarios/place_on_box.yaml --no-images
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/scenario_place_on_box)
+set_tests_properties(scenario.place_on_box PROPERTIES TIMEOUT 300
                      ENVIRONMENT "TANDEM_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/knowledge_cache")
 
 # Pre-grasp rotation: the kettle pivoted on the table (its own step, then a

@@ -176,6 +176,7 @@ json planJson(const StepReport& s) {
           {"turning_grasps", p.turning_grasps},
           {"turned_angle_deg", p.turned_angle * 180.0 / M_PI},
           {"pivot_point", vec(p.pivot_point)},
+          {"relaxed", p.relaxed},
           {"actions", actions}};
 }
 

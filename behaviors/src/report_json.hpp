@@ -10,6 +10,7 @@ namespace tandem::behaviors::json_io {
 /// The plan summary (support, place_pose, grasp, q_grasp, q_place, effort,
 /// reach_distance, upright_error, payload_margin_kg, limiting_joint,
 /// object_angle_deg, initial_object_angle_deg, refinement_steps, turning_grasps, turned_angle_deg, pivot_point,
+/// relaxed (the constraints the hierarchy dropped, e.g. "upright"),
 /// actions), or null without a plan.
 [[nodiscard]] nlohmann::json planJson(const StepReport& step);
 /// {passed, violation, ms, settle_motion, position_error, rested_on}

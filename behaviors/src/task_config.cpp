@@ -52,8 +52,39 @@ const std::map<std::string, ParamField>& pregraspRotateFields() {
   return fields;
 }
 
+const std::map<std::string, ParamField>& placeFields() {
+  using R = planner::TaskRequest;
+  constexpr double kFar = 100.0;  // m: region bounds beyond any scene
+  static const std::map<std::string, ParamField> fields = {
+      {"grid_step", {[](R& r, double v) { r.place.grid_step = v; }, 0.005, 1.0}},
+      {"edge_margin", {[](R& r, double v) { r.place.edge_margin = v; }, 0.0, 0.5}},
+      {"min_clearance", {[](R& r, double v) { r.place.min_clearance = v; }, 0.0, 1.0}},
+      {"max_upright_error", {[](R& r, double v) { r.place.max_upright_error = v; }, 0.0, M_PI}},
+      {"yaw_step", {[](R& r, double v) { r.place.yaw_step = v; }, 0.01, 2 * M_PI}},
+      {"drop_height", {[](R& r, double v) { r.place.drop_height = v; }, 0.0, 0.05}},
+      {"relax_upright", {[](R& r, double v) { r.place.relax_upright = v != 0.0; }, 0, 1}},
+      {"region_min_x", {[](R& r, double v) { r.place.region_min_x = v; }, -kFar, kFar}},
+      {"region_min_y", {[](R& r, double v) { r.place.region_min_y = v; }, -kFar, kFar}},
+      {"region_max_x", {[](R& r, double v) { r.place.region_max_x = v; }, -kFar, kFar}},
+      {"region_max_y", {[](R& r, double v) { r.place.region_max_y = v; }, -kFar, kFar}},
+      {"approach_distance", {[](R& r, double v) { r.place.motion.approach_distance = v; }, 0.0, 0.5}},
+      {"lift_height", {[](R& r, double v) { r.place.motion.lift_height = v; }, 0.0, 0.5}},
+      {"velocity_scale", {[](R& r, double v) { r.place.motion.velocity_scale = v; }, 0.01, 1.0}},
+      {"max_grasps", {[](R& r, double v) { r.place.motion.max_grasps = static_cast<std::size_t>(v); }, 1, 1e4}},
+  };
+  return fields;
+}
+
 /// Parameters counted in whole numbers (a fraction is a mistake, not rounded).
-bool wholeNumber(const std::string& name) { return name == "cost_joint" || name == "max_triplets" || name == "max_grasps"; }
+bool wholeNumber(const std::string& name) {
+  return name == "cost_joint" || name == "max_triplets" || name == "max_grasps" || name == "relax_upright";
+}
+
+const std::map<std::string, ParamField>& fieldsOf(const std::string& task) {
+  if (task == "pregrasp_rotate") return pregraspRotateFields();
+  if (task == "place") return placeFields();
+  return makeAccessibleFields();
+}
 
 }  // namespace
 
@@ -66,8 +97,8 @@ planner::TaskRequest makeTaskRequest(const twin::Scenario& scenario, const twin:
   r.support = step.support;
   r.seed = seed;
   const std::string where = where_step + ".params.";
-  // make_accessible and pregrasp_rotate have planners; other tasks take make_accessible's names for now.
-  const auto& fields = step.task == "pregrasp_rotate" ? pregraspRotateFields() : makeAccessibleFields();
+  // make_accessible, pregrasp_rotate and place have planners; other tasks take make_accessible's names for now.
+  const auto& fields = fieldsOf(step.task);
   for (const auto& [name, param] : step.params) {
     auto it = fields.find(name);
     if (it == fields.end()) {
@@ -81,11 +112,23 @@ planner::TaskRequest makeTaskRequest(const twin::Scenario& scenario, const twin:
                              "expected a value in [" + std::to_string(it->second.min) + ", " +
                                  std::to_string(it->second.max) + "], got " + std::to_string(param.value));
     }
-    if (step.task == "pregrasp_rotate" && wholeNumber(name) && param.value != std::floor(param.value)) {
+    if ((step.task == "pregrasp_rotate" || step.task == "place") && wholeNumber(name) && param.value != std::floor(param.value)) {
       throw twin::InputError(scenario.source_path, param.line, where + name,
                              "expected a whole number, got " + std::to_string(param.value));
     }
     it->second.set(r, param.value);
+  }
+  if (step.task == "place") {
+    // The region must not be empty: each max above its min.
+    for (const char axis : {'x', 'y'}) {
+      const std::string lo = std::string("region_min_") + axis, hi = std::string("region_max_") + axis;
+      const auto l = step.params.find(lo), h = step.params.find(hi);
+      if (l != step.params.end() && h != step.params.end() && !(h->second.value > l->second.value)) {
+        throw twin::InputError(scenario.source_path, h->second.line, where + hi,
+                               "expected a value above " + lo + " (" + std::to_string(l->second.value) + "), got " +
+                                   std::to_string(h->second.value));
+      }
+    }
   }
   return r;
 }

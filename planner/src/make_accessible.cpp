@@ -7,6 +7,7 @@
 // filters run first (orientations PO, places PL, then their pairs), then the
 // grasps GL with IK at the pick, then IK and collision at the placement, and
 // the paths last. Stage reports add up over the levels tried.
+#include "support_places.hpp"
 #include "tasks.hpp"
 
 #include <tandem/planner/mightability_map.hpp>
@@ -47,16 +48,6 @@ struct Triplet {
   const Orientation* orientation;
   double reach;  // m, nearest shoulder to the COM
 };
-
-bool insidePolygon(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p, double margin) {
-  if (poly.size() < 3) return false;
-  for (std::size_t k = 0; k < poly.size(); ++k) {
-    const Eigen::Vector2d e = (poly[(k + 1) % poly.size()] - poly[k]).normalized();
-    const Eigen::Vector2d d = p - poly[k];
-    if (e.x() * d.y() - e.y() * d.x() < margin) return false;  // signed distance to the edge's left
-  }
-  return true;
-}
 
 double nearestShoulder(const twin::HumanFrames& f, const Eigen::Vector3d& p) {
   return std::min((f.shoulders[0] - p).norm(), (f.shoulders[1] - p).norm());
@@ -183,29 +174,27 @@ PlanResult planMakeAccessible(TaskContext& ctx) {
   const double com_height = ctx.knowledge.placements.front().com_height;
   std::vector<Place> places;
   for (const auto& top : tops) {
-    Eigen::AlignedBox2d box;
-    for (const auto& v : top.polygon) box.extend(v);
-    for (double x = box.min().x() + 0.5 * P.grid_step; x < box.max().x(); x += P.grid_step) {
-      for (double y = box.min().y() + 0.5 * P.grid_step; y < box.max().y(); y += P.grid_step) {
-        ++pl.in;
-        if (!insidePolygon(top.polygon, {x, y}, P.edge_margin)) {
-          pl.reject("too near the support's edge");
-          continue;
-        }
-        const Eigen::Vector3d point(x, y, top.z);
-        const Eigen::Vector3d com = point + Eigen::Vector3d(0, 0, com_height);
-        const std::optional<EffortLevel> reach = map.leastAt(Ability::reach, com);
-        if (!reach) {
-          pl.reject("out of the human's reach");
-          continue;
-        }
-        const std::optional<EffortLevel> see = map.leastAt(Ability::see, com);
-        if (!see) {
-          pl.reject("hidden from the human");
-          continue;
-        }
-        places.push_back({&top, point, nearestShoulder(human, com), std::max(*see, *reach)});
+    for (const Eigen::Vector2d& xy : gridOverTop(top, P.grid_step)) {
+      const double x = xy.x();
+      const double y = xy.y();
+      ++pl.in;
+      if (!insidePolygon(top.polygon, {x, y}, P.edge_margin)) {
+        pl.reject("too near the support's edge");
+        continue;
       }
+      const Eigen::Vector3d point(x, y, top.z);
+      const Eigen::Vector3d com = point + Eigen::Vector3d(0, 0, com_height);
+      const std::optional<EffortLevel> reach = map.leastAt(Ability::reach, com);
+      if (!reach) {
+        pl.reject("out of the human's reach");
+        continue;
+      }
+      const std::optional<EffortLevel> see = map.leastAt(Ability::see, com);
+      if (!see) {
+        pl.reject("hidden from the human");
+        continue;
+      }
+      places.push_back({&top, point, nearestShoulder(human, com), std::max(*see, *reach)});
     }
   }
   // Least effort first; within a level, the nearer a place is to a shoulder,

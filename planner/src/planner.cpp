@@ -62,9 +62,9 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
   if (!object) throw std::invalid_argument("Planner: unknown object '" + request.object + "'");
   const twin::HumanSpec* human_spec = scene.findHuman(request.human);
 
-  if (request.task != "make_accessible" && request.task != "pregrasp_rotate") {
+  if (request.task != "make_accessible" && request.task != "pregrasp_rotate" && request.task != "place") {
     PlanResult r;
-    r.reason = "task '" + request.task + "' has no planner yet; this build plans make_accessible and pregrasp_rotate";
+    r.reason = "task '" + request.task + "' has no planner yet; this build plans make_accessible, pregrasp_rotate and place";
     return r;
   }
   const bool needs_human = request.task == "make_accessible";
@@ -78,13 +78,23 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
   ArmChecker checker(*scratch, chain_, never_colliding_->linkPairs());
   JointPathOptions path = options_.path;
   path.seed = request.seed;
-  const MotionParams& motion_params =
-      needs_human ? request.make_accessible.motion : request.pregrasp_rotate.motion;
+  const bool place = request.task == "place";
+  const MotionParams& motion_params = needs_human ? request.make_accessible.motion
+                                      : place     ? request.place.motion
+                                                  : request.pregrasp_rotate.motion;
   detail::MotionContext motion{checker, options_.ik, path, motion_params,
                                velocityLimits(*scene.robot.description, chain_),
                                chain_.fromJointPositions(belief.jointPositions(), MissingJoint::zero),
                                object->name, "", request.seed};
   if (auto top = belief.restingOn(object->name)) motion.start_support = top->body;
+  if (place) {
+    detail::PlaceContext ctx{request, *object, knowledge(*object), motion};
+    PlanResult result = detail::planPlaceTask(ctx);
+    if (result.ok()) {
+      detail::setPayloadMargin(*model_, *object, result.plan->X_object_tool, result.plan->q_grasp, *result.plan);
+    }
+    return result;
+  }
   if (!needs_human) {
     detail::PregraspContext ctx{request, *object, knowledge(*object), motion, *model_, panda_ik_.get(), panda_ik_missing_,
                                 options_.gripper};

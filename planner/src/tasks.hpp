@@ -33,6 +33,20 @@ struct TaskContext {
 
 [[nodiscard]] PlanResult planMakeAccessible(TaskContext& ctx);
 
+/// What place needs: no human; the support is request.support.
+struct PlaceContext {
+  const TaskRequest& request;
+  const twin::ObjectSpec& object;
+  const ObjectKnowledge& knowledge;
+  MotionContext& motion;
+};
+
+/// place: the object on the support named by request.support, inside
+/// request.place's region, searched with the constraint hierarchy; the
+/// result's stages are the hierarchy report's, the plan's `relaxed` its
+/// relaxed constraints, a failure's reason its failure sentence.
+[[nodiscard]] PlanResult planPlaceTask(PlaceContext& ctx);
+
 /// What pregrasp_rotate needs besides the motion context: no human, the
 /// arm's model and its analytic IK (null for an arm that is not Panda-class).
 struct PregraspContext {

@@ -306,6 +306,7 @@ const BadCase kBadCases[] = {
     BadCase{"duplicate_key.yaml", "objects[0].mass", "duplicate key"},
     BadCase{"unknown_link.yaml", "robot.arm.tip_link", "no link \"hand\""},
     BadCase{"place_without_support.yaml", "sequence[0].support", "missing required key"},
+    BadCase{"place_unknown_support.yaml", "sequence[0].support", "unknown support or object \"shelf\""},
     BadCase{"empty_sequence.yaml", "sequence", "at least one step"},
     BadCase{"negative_mass.yaml", "objects[0].mass", "expected a number > 0"},
     BadCase{"stature_out_of_range.yaml", "humans[0].stature", "[0.5, 2.5]"},

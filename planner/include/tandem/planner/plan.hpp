@@ -58,6 +58,8 @@ struct Plan {
   /// before the handle grasp; empty when the handle was grasped where it stood.
   std::vector<std::size_t> turning_grasps;
   double turned_angle{0.0};     ///< rad: the turn by the turning grasps (θ*), part of object_angle
+  /// Constraints of the hierarchy relaxed to find this plan, in the order dropped (place: "upright").
+  std::vector<std::string> relaxed;
 };
 
 enum class PlanStatus { success, infeasible };

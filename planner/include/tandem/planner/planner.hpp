@@ -39,13 +39,14 @@ struct PlannerOptions {
 };
 
 struct TaskRequest {
-  std::string task;     ///< "make_accessible" or "pregrasp_rotate" (other tasks come with later issues)
+  std::string task;     ///< "make_accessible", "pregrasp_rotate" or "place" (other tasks come with later issues)
   std::string object;
   std::string human;
   std::string support;  ///< place: the target support
   std::uint64_t seed{0};
   MakeAccessibleParams make_accessible;
   PregraspRotateParams pregrasp_rotate;
+  PlaceParams place;
 };
 
 class Planner {

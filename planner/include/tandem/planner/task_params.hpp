@@ -3,6 +3,7 @@
 // any of them by name (behaviors maps the names onto these fields).
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 namespace tandem::planner {
@@ -36,6 +37,26 @@ struct MakeAccessibleParams {
   double yaw_step{M_PI / 4.0};      ///< rad: turns of each stable placement about the vertical
   double drop_height{0.002};        ///< m: the object is released this far above the top
   std::size_t max_triplets{60};     ///< ⟨place, orientation⟩ pairs tried with IK, best first
+  MotionParams motion;
+};
+
+/// place (Pandey et al. 2012, §IV, "place: on a named support or region"):
+/// put the object on the support the step names, optionally inside an
+/// axis-aligned region of its top (world xy, m), top kept upright. No human
+/// is involved, so the hierarchy has one level ("none").
+struct PlaceParams {
+  double grid_step{0.04};           ///< m: spacing of candidate places on the support's top
+  double edge_margin{0.02};         ///< m: footprint to the support's edge
+  double min_clearance{0.03};       ///< m: surface distance to every other object
+  double max_upright_error{10.0 * M_PI / 180.0};  ///< rad: top vector vs world up
+  double yaw_step{M_PI / 4.0};      ///< rad: turns of each stable placement about the vertical
+  double drop_height{0.002};        ///< m: the object is released this far above the top
+  /// true: the `upright` constraint may be dropped when no upright placement
+  /// fits (the plan's `relaxed` then lists it).
+  bool relax_upright{false};
+  /// The region (world xy, m) the footprint must lie in; ±infinity = the whole top.
+  double region_min_x{-std::numeric_limits<double>::infinity()}, region_min_y{-std::numeric_limits<double>::infinity()};
+  double region_max_x{std::numeric_limits<double>::infinity()}, region_max_y{std::numeric_limits<double>::infinity()};
   MotionParams motion;
 };
 

@@ -1,0 +1,335 @@
+// place (Pandey et al. 2012, §IV: "place: on a named support or region"):
+// put the object on the support the step names, optionally inside a region
+// of its top, its top kept upright. Searched with the constraint hierarchy
+// (constraint_hierarchy.hpp) at one level, "none", since no human is
+// involved: orientations PO, the upright test (relaxable as "upright"),
+// places PL on the named top, the placement poses (footprint and clearance),
+// grasps GL with IK at the pick, then IK and collision at the placement and
+// the paths last (expensive, Fig. 6).
+#include "support_places.hpp"
+#include "tasks.hpp"
+
+#include <tandem/planner/constraint_hierarchy.hpp>
+#include <tandem/planner/stable_placements.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+namespace tandem::planner::detail {
+
+namespace {
+
+/// A candidate: indices into the orientations, places and grasps (-1 = not chosen yet).
+struct PlaceCandidate {
+  int orientation{-1};
+  int place{-1};
+  int grasp{-1};
+};
+
+struct Orientation {
+  const StablePlacement* placement;
+  double yaw;  // rad about the vertical
+  double upright_error;  // rad
+};
+
+std::string degrees(double rad) {
+  std::ostringstream out;
+  out << std::lround(rad * 180.0 / M_PI) << "°";
+  return out.str();
+}
+
+std::string centimetres(double m) {
+  std::ostringstream out;
+  out << m * 100.0 << " cm";
+  return out.str();
+}
+
+Stage<PlaceCandidate> stage(const std::string& name, StageKind kind) {
+  Stage<PlaceCandidate> s;
+  s.name = name;
+  s.kind = kind;
+  return s;
+}
+
+bool insideRegion(const PlaceParams& P, const Eigen::Vector2d& p) {
+  return p.x() >= P.region_min_x && p.x() <= P.region_max_x && p.y() >= P.region_min_y && p.y() <= P.region_max_y;
+}
+
+bool hasRegion(const PlaceParams& P) {
+  return std::isfinite(P.region_min_x) || std::isfinite(P.region_min_y) || std::isfinite(P.region_max_x) ||
+         std::isfinite(P.region_max_y);
+}
+
+/// The search state the stages share: the fixed candidate sets and the
+/// memoized results of the expensive motion checks (each computed once per
+/// key, so the stages stay functions of their arguments).
+class PlaceSearch {
+ public:
+  PlaceSearch(PlaceContext& ctx, const twin::SupportTop& top)
+      : ctx_(ctx), P_(ctx.request.place), top_(top), world_(ctx.motion.checker.world()),
+        X_start_(world_.objectPose(ctx.object.name)), robot_bodies_(world_.robotBodyNames()) {
+    const int yaw_count = std::max(1, static_cast<int>(std::lround(2 * M_PI / P_.yaw_step)));
+    for (const auto& sp : ctx.knowledge.placements) {
+      const double err = uprightError(sp, ctx.object.top);
+      for (int k = 0; k < yaw_count; ++k) orientations_.push_back({&sp, k * 2 * M_PI / yaw_count, err});
+    }
+    // The most upright first (matters once `upright` is relaxed).
+    std::stable_sort(orientations_.begin(), orientations_.end(),
+                     [](const Orientation& a, const Orientation& b) { return a.upright_error < b.upright_error; });
+    for (const Eigen::Vector2d& xy : gridOverTop(top_, P_.grid_step)) {
+      if (insidePolygon(top_.polygon, xy, P_.edge_margin) && insideRegion(P_, xy)) places_.push_back(xy);
+    }
+    // Nearest the arm's base first: the arm stretches least there.
+    const Eigen::Vector2d base = world_.scene().robot.base_pose.translation().head<2>();
+    std::stable_sort(places_.begin(), places_.end(), [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+      return (a - base).norm() < (b - base).norm();
+    });
+  }
+
+  [[nodiscard]] Task<PlaceCandidate> task() {
+    const std::string& obj = ctx_.object.name;
+    const std::string support = top_.body.substr(top_.body.find('/') + 1);
+    Task<PlaceCandidate> t;
+    t.levels = {"none"};
+    if (P_.relax_upright) t.relax_order = {"upright"};
+
+    Stage<PlaceCandidate> po = stage("orientations_PO", StageKind::generator);
+    po.expand = [this](const PlaceCandidate& parent, std::size_t) {
+      std::vector<PlaceCandidate> out;
+      for (std::size_t k = 0; k < orientations_.size(); ++k) out.push_back({static_cast<int>(k), parent.place, parent.grasp});
+      return out;
+    };
+    po.subject = "search for the " + obj;
+    po.when_empty = "finds no stable placement of the object";
+    t.stages.push_back(po);
+
+    Stage<PlaceCandidate> up = stage("upright", StageKind::filter);
+    up.check = [this](const PlaceCandidate& c, std::size_t) -> Rejection {
+      if (orientations_[static_cast<std::size_t>(c.orientation)].upright_error > P_.max_upright_error) {
+        return "tilts its top more than " + degrees(P_.max_upright_error) + " from upright";
+      }
+      return keep;
+    };
+    up.relaxable = P_.relax_upright ? "upright" : "";
+    up.subject = "orientation of the " + obj;
+    t.stages.push_back(up);
+
+    Stage<PlaceCandidate> pl = stage("places_PL", StageKind::generator);
+    pl.expand = [this](const PlaceCandidate& parent, std::size_t) {
+      std::vector<PlaceCandidate> out;
+      for (std::size_t k = 0; k < places_.size(); ++k) out.push_back({parent.orientation, static_cast<int>(k), parent.grasp});
+      return out;
+    };
+    pl.subject = "orientation of the " + obj;
+    pl.when_empty = "has no place on " + support + "'s top" + (hasRegion(P_) ? " inside the region" : "") +
+                    " (grid " + centimetres(P_.grid_step) + ", edge margin " + centimetres(P_.edge_margin) + ")";
+    t.stages.push_back(pl);
+
+    Stage<PlaceCandidate> poses = stage("placement_poses", StageKind::filter);
+    poses.check = [this](const PlaceCandidate& c, std::size_t) { return checkPose(c); };
+    poses.subject = "place on " + support;
+    t.stages.push_back(poses);
+
+    Stage<PlaceCandidate> gl = stage("grasps_GL", StageKind::generator);
+    gl.expand = [this](const PlaceCandidate& parent, std::size_t) {
+      std::vector<PlaceCandidate> out;
+      for (std::size_t k = 0; k < ctx_.knowledge.grasps.size(); ++k) {
+        out.push_back({parent.orientation, parent.place, static_cast<int>(k)});
+      }
+      return out;
+    };
+    gl.subject = "placement pose of the " + obj;
+    gl.when_empty = "has no gripper grasp of the object";
+    t.stages.push_back(gl);
+
+    Stage<PlaceCandidate> pick = stage("ik_pick", StageKind::filter);
+    pick.check = [this](const PlaceCandidate& c, std::size_t) { return checkPick(c.grasp); };
+    pick.expensive = true;
+    pick.subject = "grasp of the " + obj + " where it stands";
+    t.stages.push_back(pick);
+
+    Stage<PlaceCandidate> ik = stage("ik_place", StageKind::filter);
+    ik.check = [this](const PlaceCandidate& c, std::size_t) { return checkPlace(c); };
+    ik.expensive = true;
+    ik.subject = "grasp of the " + obj + " at its placement on " + support;
+    t.stages.push_back(ik);
+
+    Stage<PlaceCandidate> approach = stage("path_approach", StageKind::filter);
+    approach.check = [this](const PlaceCandidate& c, std::size_t) { return checkApproach(c.grasp); };
+    approach.expensive = true;
+    approach.subject = "pick of the " + obj;
+    t.stages.push_back(approach);
+
+    Stage<PlaceCandidate> back = stage("path_return", StageKind::filter);
+    back.check = [this](const PlaceCandidate& c, std::size_t) { return checkReturn(c); };
+    back.expensive = true;
+    back.subject = "placement of the " + obj + " on " + support;
+    t.stages.push_back(back);
+    return t;
+  }
+
+  /// The object's pose for c's orientation and place (world).
+  [[nodiscard]] twin::Pose pose(const PlaceCandidate& c) const {
+    const Orientation& o = orientations_[static_cast<std::size_t>(c.orientation)];
+    const Eigen::Vector2d& xy = places_[static_cast<std::size_t>(c.place)];
+    twin::Pose X = rotatedAboutVertical(*o.placement, o.yaw);
+    X.translation() += Eigen::Vector3d(xy.x(), xy.y(), top_.z + P_.drop_height);
+    return X;
+  }
+
+  [[nodiscard]] Plan plan(const PlaceCandidate& c) {
+    const PickMotion& pick = *picks_.at(c.grasp).motion;
+    const PlaceMotion& place = *places_memo_.at(key(c)).motion;
+    Plan plan;
+    plan.task = "place";
+    plan.object = ctx_.object.name;
+    plan.support = top_.body;
+    plan.X_object_tool = pick.grasp->X_object_tool;
+    plan.grasp_width = pick.grasp->width;
+    plan.X_W_place = pose(c);
+    plan.q_grasp = pick.q_grasp;
+    plan.q_place = place.q_place;
+    plan.actions = buildActions(ctx_.motion, pick, place);
+    plan.upright_error = orientations_[static_cast<std::size_t>(c.orientation)].upright_error;
+    return plan;
+  }
+
+ private:
+  template <class M>
+  struct Memo {
+    std::optional<M> motion;
+    Rejection why;
+  };
+  using Key = std::tuple<int, int, int>;
+  static Key key(const PlaceCandidate& c) { return {c.orientation, c.place, c.grasp}; }
+
+  static std::string firstReason(const StageReport& r, const std::string& fallback) {
+    return r.rejections.empty() ? fallback : r.rejections.begin()->first;
+  }
+
+  Rejection checkPose(const PlaceCandidate& c) {
+    const Orientation& o = orientations_[static_cast<std::size_t>(c.orientation)];
+    const Eigen::Vector2d& xy = places_[static_cast<std::size_t>(c.place)];
+    const std::vector<Eigen::Vector2d> fp = footprintAt(*o.placement, o.yaw, xy);
+    if (!footprintInside(fp, top_.polygon, P_.edge_margin)) return "puts the footprint over the support's edge";
+    for (const auto& v : fp) {
+      if (!insideRegion(P_, v)) return "puts the footprint outside the region";
+    }
+    world_.setObjectPose(ctx_.object.name, pose(c));
+    // The robot moves away; everything else must stay min_clearance off.
+    std::set<std::string> ignore = robot_bodies_;
+    ignore.insert(top_.body);
+    ignore.insert("floor");
+    const std::vector<twin::Contact> near = world_.objectContacts(ctx_.object.name, P_.min_clearance, ignore);
+    world_.setObjectPose(ctx_.object.name, X_start_);
+    if (near.empty()) return keep;
+    const std::string self = twin::objectBody(ctx_.object.name);
+    const std::string& other = near.front().body_a == self ? near.front().body_b : near.front().body_a;
+    return "is too close to " + other.substr(other.find('/') + 1) + " (under " + centimetres(P_.min_clearance) + ")";
+  }
+
+  Rejection checkPick(int grasp) {
+    auto it = picks_.find(grasp);
+    if (it == picks_.end()) {
+      Memo<PickMotion> m;
+      if (picked_ >= P_.motion.max_grasps) {
+        m.why = "is beyond max_grasps (" + std::to_string(P_.motion.max_grasps) + " grasps kept)";
+      } else {
+        StageReport scratch;
+        m.motion = planPick(ctx_.motion, ctx_.knowledge.grasps[static_cast<std::size_t>(grasp)], scratch);
+        if (m.motion) {
+          ++picked_;
+        } else {
+          m.why = "has " + firstReason(scratch, "no IK at the grasp");
+        }
+      }
+      it = picks_.emplace(grasp, std::move(m)).first;
+    }
+    return it->second.why;
+  }
+
+  Rejection checkPlace(const PlaceCandidate& c) {
+    auto it = places_memo_.find(key(c));
+    if (it == places_memo_.end()) {
+      Memo<PlaceMotion> m;
+      StageReport ik, carry;
+      m.motion = planPlace(ctx_.motion, *picks_.at(c.grasp).motion, pose(c), ik, carry);
+      if (!m.motion) m.why = "has " + firstReason(ik, firstReason(carry, "no placement motion"));
+      it = places_memo_.emplace(key(c), std::move(m)).first;
+    }
+    return it->second.why;
+  }
+
+  Rejection checkApproach(int grasp) {
+    auto it = approach_.find(grasp);
+    if (it == approach_.end()) {
+      StageReport scratch;
+      Rejection why;
+      if (!planApproachPath(ctx_.motion, *picks_.at(grasp).motion, scratch)) {
+        why = "has " + firstReason(scratch, "no path to the pre-grasp");
+      }
+      it = approach_.emplace(grasp, why).first;
+    }
+    return it->second;
+  }
+
+  Rejection checkReturn(const PlaceCandidate& c) {
+    auto it = return_.find(key(c));
+    if (it == return_.end()) {
+      StageReport scratch;
+      Rejection why;
+      if (!planReturnPath(ctx_.motion, *places_memo_.at(key(c)).motion, pose(c), scratch)) {
+        why = "has " + firstReason(scratch, "no path back to the start");
+      }
+      it = return_.emplace(key(c), why).first;
+    }
+    return it->second;
+  }
+
+  PlaceContext& ctx_;
+  const PlaceParams& P_;
+  const twin::SupportTop& top_;
+  twin::World& world_;
+  const twin::Pose X_start_;
+  const std::set<std::string> robot_bodies_;
+  std::vector<Orientation> orientations_;
+  std::vector<Eigen::Vector2d> places_;
+  std::map<int, Memo<PickMotion>> picks_;
+  std::size_t picked_{0};
+  std::map<Key, Memo<PlaceMotion>> places_memo_;
+  std::map<int, Rejection> approach_;
+  std::map<Key, Rejection> return_;
+};
+
+}  // namespace
+
+PlanResult planPlaceTask(PlaceContext& ctx) {
+  PlanResult result;
+  twin::World& world = ctx.motion.checker.world();
+  const std::string body = twin::supportBody(ctx.request.support);
+  const std::vector<twin::SupportTop> tops = world.supportTops();
+  const auto top = std::find_if(tops.begin(), tops.end(), [&](const twin::SupportTop& t) { return t.body == body; });
+  if (top == tops.end()) {
+    // The scenario loader accepts an object as the support; its top is not planned on yet.
+    result.reason = "place: '" + ctx.request.support + "' has no support top to place on (only supports are planned)";
+    return result;
+  }
+  PlaceSearch search(ctx, *top);
+  const Task<PlaceCandidate> task = search.task();
+  SearchResult<PlaceCandidate> found = hierarchySearch(task, SearchOptions<PlaceCandidate>{});
+  result.stages = found.report.stages;
+  result.total_ms = found.report.ms;
+  if (!found.found()) {
+    result.reason = found.report.failure;
+    return result;
+  }
+  result.plan = search.plan(*found.answer);
+  result.plan->relaxed = found.report.relaxed;
+  result.status = PlanStatus::success;
+  return result;
+}
+
+}  // namespace tandem::planner::detail
