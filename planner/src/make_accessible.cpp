@@ -40,6 +40,8 @@ struct Place {
   Eigen::Vector3d point;  // on the top plane, world
   double reach;           // m, nearest shoulder to the point raised by the COM height
   EffortLevel effort;     // least level at which the human sees and reaches the COM
+  EffortLevel see;        // least level at which the human sees it
+  EffortLevel reach_level;  // least level at which the human reaches it
 };
 
 struct Triplet {
@@ -194,7 +196,7 @@ PlanResult planMakeAccessible(TaskContext& ctx) {
         pl.reject("hidden from the human");
         continue;
       }
-      places.push_back({&top, point, nearestShoulder(human, com), std::max(*see, *reach)});
+      places.push_back({&top, point, nearestShoulder(human, com), std::max(*see, *reach), *see, *reach});
     }
   }
   // Least effort first; within a level, the nearer a place is to a shoulder,
@@ -310,6 +312,8 @@ PlanResult planMakeAccessible(TaskContext& ctx) {
         plan.q_place = place->q_place;
         plan.actions = buildActions(ctx.motion, pick, *place);
         plan.effort = level_name;
+        plan.effort_see = effortName(Ability::see, t.place->see);
+        plan.effort_reach = effortName(Ability::reach, t.place->reach_level);
         plan.reach_distance = t.reach;
         plan.upright_error = t.orientation->upright_error;
         ik_ms += msSince(t0);

@@ -93,6 +93,7 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
     PlanResult result = detail::planPlaceTask(ctx);
     if (result.ok()) {
       detail::setPayloadMargin(*model_, *object, result.plan->X_object_tool, result.plan->q_grasp, *result.plan);
+      detail::annotatePlan(*result.plan, *object, knowledge(*object), nullptr);
     }
     return result;
   }

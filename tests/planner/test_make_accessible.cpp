@@ -148,6 +148,9 @@ TEST_F(MakeAccessibleTest, ThePlaceIsSeenAndReachedAtTheEffortThePlanNames) {
   ASSERT_TRUE(map.leastAt(tp::Ability::see, com).has_value());
   EXPECT_LE(*map.leastAt(tp::Ability::see, com), tp::EffortLevel::arm_or_head);
   EXPECT_EQ(map.leastAt(tp::Ability::reach, com), tp::EffortLevel::arm_or_head);
+  // The plan names both levels as the map gives them.
+  EXPECT_EQ(r.plan->effort_see, tp::effortName(tp::Ability::see, *map.leastAt(tp::Ability::see, com)));
+  EXPECT_EQ(r.plan->effort_reach, "arm");
 }
 
 TEST_F(MakeAccessibleTest, AHumanSittingBackNeedsTheTorso) {
