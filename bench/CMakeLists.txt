@@ -13,6 +13,7 @@ add_executable(tandem_bench
   bench_placements.cpp
   bench_pregrasp.cpp
   bench_render.cpp
+  bench_task_plans.cpp
   bench_plan.cpp
   bench_turning.cpp
   bench_twin_first.cpp

@@ -396,8 +396,8 @@ set_tests_properties(install.consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 if(TANDEM_BUILD_BENCH)
   add_test(NAME bench.smoke COMMAND tandem_bench --benchmark_min_time=0.01)
   set_tests_properties(bench.smoke PROPERTIES TIMEOUT 600)
-  # The IK benches' 10k-pose comparison uses 500 poses in the smoke run.
-  set_tests_properties(bench.smoke PROPERTIES ENVIRONMENT "TANDEM_BENCH_IK_POSES=500")
+  # The IK benches' 10k-pose comparison uses 500 poses and the task plan times 3 seeds in the smoke run.
+  set_tests_properties(bench.smoke PROPERTIES ENVIRONMENT "TANDEM_BENCH_IK_POSES=500;TANDEM_BENCH_PLAN_SEEDS=3")
 endif()
 
 # tandem mightability: counts per effort level, the picture, and bad input.
