@@ -9,7 +9,6 @@ add_executable(tandem_bench
   bench_mightability.cpp
   bench_motion.cpp
   bench_pivot.cpp
-  bench_place.cpp
   bench_placements.cpp
   bench_pregrasp.cpp
   bench_render.cpp
