@@ -35,9 +35,8 @@ struct ConvexHullWorkspace::Buffers {
   std::vector<Eigen::Vector3d> normals;
   std::vector<double> areas;
   std::vector<int> out_begin, out_corner, out_head, out_tri, out_prev, neighbour, fill;
-  std::vector<int> group_of, members, queue, ids, index, stamp, order, chain;
+  std::vector<int> group_of, members, queue, ids, index, stamp;
   std::vector<Eigen::Vector2d> points2d;
-  Eigen::Vector3d u, w;   // the plane frame of the last collected group
   Eigen::Vector2d lo, hi;  // the bounding box of its points2d
 };
 
@@ -90,7 +89,8 @@ class ConvexMeshHull {
     ws_.stamp.assign(mesh_.vertices.size(), -1);
     int groups = 0;
     forEachGroup([&](int seed, const Eigen::Vector3d& n, const std::vector<int>& members, const Eigen::AlignedBox3d&) {
-      collectVertices(n, members, groups++);
+      const int group = groups++;
+      if (members.size() > 1) collectVertices(n, members, group);  // a single triangle is its own polygon
       hull.faces.push_back(faceOf(seed, n, members));
     });
     keepFaceVertices(hull);
@@ -394,7 +394,8 @@ class ConvexMeshHull {
     }
   }
 
-  // A group's face, after collectVertices(n, members, ...). A group whose
+  // A group's face, after collectVertices(n, members, ...) for a group of
+  // more than one triangle (a single triangle is its own polygon). A group whose
   // vertices lie on one line within the collinearity tolerance (a sliver
   // strip) keeps its seed triangle as its polygon, so that every group is a
   // face and a face's index is its group's: facesAround can then skip the
@@ -447,10 +448,8 @@ class ConvexMeshHull {
     std::vector<int>& stamp = ws_.stamp;
     std::vector<int>& ids = ws_.ids;
     std::vector<Eigen::Vector2d>& pts = ws_.points2d;
-    ws_.u = n.unitOrthogonal();
-    ws_.w = n.cross(ws_.u);
-    const Eigen::Vector3d& u = ws_.u;
-    const Eigen::Vector3d& w = ws_.w;
+    const Eigen::Vector3d u = n.unitOrthogonal();
+    const Eigen::Vector3d w = n.cross(u);
     ids.clear();
     pts.clear();
     Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
