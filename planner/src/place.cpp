@@ -7,9 +7,9 @@
 // grasps GL with IK at the pick, then IK and collision at the placement and
 // the paths last (expensive, Fig. 6).
 #include "support_places.hpp"
+#include "task_search.hpp"
 #include "tasks.hpp"
 
-#include <tandem/planner/constraint_hierarchy.hpp>
 #include <tandem/planner/stable_placements.hpp>
 
 #include <algorithm>
@@ -319,13 +319,9 @@ PlanResult planPlaceTask(PlaceContext& ctx) {
   }
   PlaceSearch search(ctx, *top);
   const Task<PlaceCandidate> task = search.task();
-  SearchResult<PlaceCandidate> found = hierarchySearch(task, SearchOptions<PlaceCandidate>{});
-  result.stages = found.report.stages;
-  result.total_ms = found.report.ms;
-  if (!found.found()) {
-    result.reason = found.report.failure;
-    return result;
-  }
+  SearchResult<PlaceCandidate> found = runSearch(task, SearchOptions<PlaceCandidate>{}, ctx.search);
+  copyReport(found, result);
+  if (!found.found()) return result;
   result.plan = search.plan(*found.answer);
   result.plan->relaxed = found.report.relaxed;
   result.status = PlanStatus::success;

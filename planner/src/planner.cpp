@@ -89,7 +89,7 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
                                object->name, "", request.seed};
   if (auto top = belief.restingOn(object->name)) motion.start_support = top->body;
   if (place) {
-    detail::PlaceContext ctx{request, *object, knowledge(*object), motion};
+    detail::PlaceContext ctx{request, *object, knowledge(*object), motion, options_.search};
     PlanResult result = detail::planPlaceTask(ctx);
     if (result.ok()) {
       detail::setPayloadMargin(*model_, *object, result.plan->X_object_tool, result.plan->q_grasp, *result.plan);

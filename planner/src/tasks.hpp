@@ -39,6 +39,7 @@ struct PlaceContext {
   const twin::ObjectSpec& object;
   const ObjectKnowledge& knowledge;
   MotionContext& motion;
+  SearchMode search{SearchMode::hierarchy};
 };
 
 /// place: the object on the support named by request.support, inside

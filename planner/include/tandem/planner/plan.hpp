@@ -84,6 +84,10 @@ struct PlanResult {
   std::vector<StageReport> stages;
   std::string reason;  ///< for failures: which stage emptied, and its main rejections
   double total_ms{0.0};
+  /// Calls of the search's expensive stages (IK, collision at the placement,
+  /// render, paths): what the hierarchy saves over the flat baseline. 0 for
+  /// tasks not planned with the constraint hierarchy.
+  std::size_t expensive_checks{0};
 
   [[nodiscard]] bool ok() const { return status == PlanStatus::success && plan.has_value(); }
 };

@@ -24,6 +24,12 @@ namespace detail {
 struct KeptMaps;
 }  // namespace detail
 
+/// How the constraint-hierarchy tasks search (constraint_hierarchy.hpp).
+enum class SearchMode {
+  hierarchy,  ///< the staged, lazy search (the default; what tandem plans with)
+  flat,       ///< the flat baseline (flat_search.hpp): for the side-by-side benchmark only
+};
+
 struct PlannerOptions {
   IkOptions ik;               ///< time_budget_s is forced to 0 for determinism
   JointPathOptions path;
@@ -36,6 +42,8 @@ struct PlannerOptions {
   std::optional<std::string> knowledge_cache_directory;
   /// Sampling of the robot's never-colliding link pairs (once per planner).
   NeverCollidingOptions never_colliding;
+  /// The search of the hierarchy tasks (place, ...); flat gives the same plan, slower.
+  SearchMode search{SearchMode::hierarchy};
 };
 
 struct TaskRequest {
