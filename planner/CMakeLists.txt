@@ -18,6 +18,7 @@ tandem_add_module(planner
     src/joint_path.cpp
     src/kinematic_chain.cpp
     src/knowledge_cache.cpp
+    src/human_maps.cpp
     src/make_accessible.cpp
     src/place.cpp
     src/mesh_queries.cpp

@@ -7,6 +7,7 @@
 // filters run first (orientations PO, places PL, then their pairs), then the
 // grasps GL with IK at the pick, then IK and collision at the placement, and
 // the paths last. Stage reports add up over the levels tried.
+#include "human_maps.hpp"
 #include "support_places.hpp"
 #include "tasks.hpp"
 
@@ -70,55 +71,6 @@ std::string describeFailure(const StageReport& s) {
   return out.str();
 }
 
-// What a kept map takes as fixed: the scene's supports, its humans' specs
-// and its objects' shapes (hexadecimal floats, so equal means bit-equal).
-std::string staticsSignature(const twin::Scene& scene) {
-  std::ostringstream out;
-  out << std::hexfloat;
-  auto pose = [&](const twin::Pose& X) {
-    for (int k = 0; k < 16; ++k) out << X.matrix()(k) << ' ';
-  };
-  for (const twin::SupportSpec& s : scene.supports) {
-    const twin::Shape& sh = s.geometry.shape;
-    out << "S " << s.name << ' ' << static_cast<int>(sh.kind) << ' ' << sh.box_size.transpose() << ' ' << sh.radius
-        << ' ' << sh.length << ' ' << sh.mesh.get() << ' ' << sh.mesh_scale.transpose() << ' ';
-    pose(s.pose);
-    pose(s.geometry.origin);
-  }
-  for (const twin::HumanSpec& h : scene.humans) {
-    out << "H " << h.name << ' ' << static_cast<int>(h.posture) << ' ' << h.stature << ' ' << h.eye_pitch << ' ';
-  }
-  for (const twin::ObjectSpec& o : scene.objects) out << "O " << o.name << ' ' << o.mesh.get() << ' ';
-  return out.str();
-}
-
-bool sameGrid(const GridSpec& a, const GridSpec& b) {
-  return a.origin == b.origin && a.resolution == b.resolution && a.size == b.size;
-}
-
-// The human's map for the plan: the kept one brought up to date when its
-// grid and the scene's static bodies are unchanged (update() then equals a
-// fresh build cell by cell), else a fresh one, which is kept in its place.
-const MightabilityMap& humanMap(TaskContext& ctx, const twin::World& world, const MightabilityOptions& options,
-                                std::optional<MightabilityMap>& fresh) {
-  if (!ctx.kept_maps) {
-    fresh.emplace(MightabilityMap::forHuman(world, ctx.human.name, {}, options));
-    return *fresh;
-  }
-  const std::pair<std::string, std::string> key{ctx.human.name, ctx.object.name};
-  const GridSpec grid = gridOver(sceneBounds(world, options.bounds_margin), options.resolution);
-  std::string statics = staticsSignature(world.scene());
-  auto& entries = ctx.kept_maps->entries;
-  auto it = entries.find(key);
-  if (it != entries.end() && it->second.statics == statics && sameGrid(it->second.map.grid(), grid)) {
-    it->second.map.update(world);
-    return it->second.map;
-  }
-  if (it != entries.end()) entries.erase(it);
-  MightabilityMap map = MightabilityMap::forHuman(world, ctx.human.name, {}, options);
-  return entries.emplace(key, KeptMaps::Entry{std::move(map), std::move(statics)}).first->second.map;
-}
-
 }  // namespace
 
 PlanResult planMakeAccessible(TaskContext& ctx) {
@@ -171,7 +123,7 @@ PlanResult planMakeAccessible(TaskContext& ctx) {
   MightabilityOptions map_options;
   map_options.ignore = {object_body};
   std::optional<MightabilityMap> fresh_map;
-  const MightabilityMap& map = humanMap(ctx, world, map_options, fresh_map);
+  const MightabilityMap& map = humanMap(ctx.kept_maps, ctx.human.name, ctx.object.name, world, map_options, fresh_map);
   const std::vector<twin::SupportTop> tops = world.supportTops();
   const double com_height = ctx.knowledge.placements.front().com_height;
   std::vector<Place> places;
