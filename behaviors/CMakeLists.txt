@@ -6,9 +6,11 @@ tandem_add_module(behaviors
     src/divergence.cpp
     src/dry_run.cpp
     src/expectations.cpp
+    src/eye_expectations.cpp
     src/journal.cpp
     src/journal_recorder.cpp
     src/plan_execution.cpp
+    src/pose_expectations.cpp
     src/postconditions.cpp
     src/report.cpp
     src/sequencer.cpp

@@ -2,6 +2,7 @@ find_package(benchmark REQUIRED)
 add_executable(tandem_bench
   bench_constraint_hierarchy.cpp
   bench_dynamics.cpp
+  bench_expectations.cpp
   bench_grpc.cpp
   bench_hand_grasps.cpp
   bench_ik.cpp

@@ -9,8 +9,10 @@ add_executable(tandem
   pregrasp_command.cpp
   render_command.cpp
   run_command.cpp
+  scenario_run.cpp
   targets.cpp
   serve_twin_command.cpp
+  test_command.cpp
   twin_state.cpp
   visibility_command.cpp
 )

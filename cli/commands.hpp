@@ -21,6 +21,7 @@ int serveTwinCommand(const std::vector<std::string>& args);
 int visibilityCommand(const std::vector<std::string>& args);
 int pregraspCommand(const std::vector<std::string>& args);
 int mightabilityCommand(const std::vector<std::string>& args);
+int testCommand(const std::vector<std::string>& args);
 
 /// Thrown for a malformed command line; main prints it with the usage.
 struct UsageError {

@@ -22,6 +22,11 @@ constexpr const char* kUsage =
     "      journaled in FILE (default DIR/journal.sqlite); --resume FILE continues its\n"
     "      newest interrupted run; object knowledge is cached in $TANDEM_CACHE_DIR\n"
     "      (default ~/.cache/tandem)\n"
+    "  test PATH... [--out DIR] [--images] [--no-cache] [--twin-first] [--asset-path DIR]...\n"
+    "      run every scenario (a file, or each *.yaml with a sequence: in a directory, sorted)\n"
+    "      on the twin and check its expectations; one line per scenario, then a summary;\n"
+    "      each run's output in DIR/<name>/ (default a new directory under the system temp);\n"
+    "      pictures off unless --images; exit 1 when any scenario fails\n"
     "  history JOURNAL [--json]\n"
     "      list the runs of a run journal and their steps\n"
     "  render SCENARIO --from HUMAN|overview --out FILE.png [--width W] [--height H]\n"
@@ -78,6 +83,7 @@ int main(int argc, char** argv) {
     if (command == "serve-twin") return tandem::cli::serveTwinCommand(args);
     if (command == "visibility") return tandem::cli::visibilityCommand(args);
     if (command == "pregrasp") return tandem::cli::pregraspCommand(args);
+    if (command == "test") return tandem::cli::testCommand(args);
     std::cerr << "tandem: unknown command '" << command << "'\n" << kUsage;
     return 2;
   } catch (const tandem::cli::UsageError& e) {

@@ -55,5 +55,7 @@ sequence:
 expectations:
   success: true
   objects:
-    - {object: mug, on_support: box, min_clearance: 0.02, max_settle_motion: 0.01}
-    - {object: small_box, on_support: table, min_clearance: 0.02, max_settle_motion: 0.01}
+    - {object: mug, on_support: box, min_clearance: 0.02, max_settle_motion: 0.01, max_top_tilt: "5deg",
+       held: false}
+    - {object: small_box, on_support: table, min_clearance: 0.02, max_settle_motion: 0.01,
+       max_top_tilt: "5deg", held: false}

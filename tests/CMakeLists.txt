@@ -86,35 +86,55 @@ tandem_add_test_suite(tandem_behaviors_tests
   behaviors/test_twin_first.cpp
   behaviors/test_pregrasp_steps.cpp
   behaviors/test_place_steps.cpp
+  behaviors/test_expectations_view.cpp
 )
 
 # --- end-to-end: the CLI on scenario files -----------------------------------
-# Scenario regressions: the run must exit 0, i.e. every step succeeds and every
-# expectation in the file holds.
-add_test(NAME scenario.make_accessible_three
-         COMMAND tandem run ${PROJECT_SOURCE_DIR}/scenarios/make_accessible_three.yaml
-                 --out ${CMAKE_CURRENT_BINARY_DIR}/scenario_make_accessible_three)
-set_tests_properties(scenario.make_accessible_three PROPERTIES TIMEOUT 300)
-set_tests_properties(scenario.make_accessible_three PROPERTIES
-                     ENVIRONMENT "TANDEM_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/knowledge_cache")
-
-# place: the mug onto the box, the small box onto a region of the table.
-add_test(NAME scenario.place_on_box
-         COMMAND tandem run ${PROJECT_SOURCE_DIR}/scenarios/place_on_box.yaml --no-images
-                 --out ${CMAKE_CURRENT_BINARY_DIR}/scenario_place_on_box)
-set_tests_properties(scenario.place_on_box PROPERTIES TIMEOUT 300
-                     ENVIRONMENT "TANDEM_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/knowledge_cache")
-
-# Pre-grasp rotation: the kettle pivoted on the table (its own step, then a
-# make_accessible), and inserted automatically before a make_accessible whose
-# direct grasping fails; the files' expectations check the turn on the table.
-foreach(pregrasp_case pregrasp_kettle pregrasp_kettle_auto)
-  add_test(NAME scenario.${pregrasp_case}
-           COMMAND tandem run ${PROJECT_SOURCE_DIR}/scenarios/${pregrasp_case}.yaml --no-images
-                   --out ${CMAKE_CURRENT_BINARY_DIR}/scenario_${pregrasp_case})
-  set_tests_properties(scenario.${pregrasp_case} PROPERTIES TIMEOUT 300
+# Scenario regressions: one ctest per scenarios/*.yaml (globbed, so a new
+# scenario file is picked up), `tandem test FILE`: it exits 0 when every step
+# succeeds and every expectation in the file holds. Step pictures are on, as
+# `tandem run` makes them by default. Each takes about 1 s (issue 6 report).
+# kettle_heavy.yaml is left out: it is the scene of `tandem pregrasp`'s payload
+# comparison (scenario.pregrasp.kettle_heavy below), and its pregrasp_rotate
+# step does not plan on the twin (the straight approach to the handle collides
+# at its first pose).
+file(GLOB scenario_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
+list(FILTER scenario_files EXCLUDE REGEX "/kettle_heavy\\.yaml$")
+foreach(scenario_file IN LISTS scenario_files)
+  get_filename_component(scenario_stem ${scenario_file} NAME_WE)
+  add_test(NAME scenario.${scenario_stem}
+           COMMAND tandem test ${scenario_file} --images
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/scenario_${scenario_stem})
+  set_tests_properties(scenario.${scenario_stem} PROPERTIES TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "tandem test: 1 passed, 0 failed, 0 bad input of 1 scenario in"
                        ENVIRONMENT "TANDEM_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/knowledge_cache")
 endforeach()
+
+# tandem test: a directory runs its scenarios sorted and skips YAML files
+# without a sequence (check_test_command.cmake); bad input exits 2 with one
+# message naming the path.
+add_test(NAME cli.test_command.directory
+         COMMAND ${CMAKE_COMMAND} -DTANDEM=$<TARGET_FILE:tandem> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_test_command
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_test_command.cmake)
+set_tests_properties(cli.test_command.directory PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "TANDEM_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/knowledge_cache")
+add_test(NAME cli.test_bad_input.no_such_path
+         COMMAND ${CMAKE_COMMAND} -DTANDEM=$<TARGET_FILE:tandem> -DCOMMAND=test
+                 -DFILE=${CMAKE_CURRENT_SOURCE_DIR}/data/scenarios/does_not_exist.yaml
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_bad_input.cmake)
+add_test(NAME cli.test_bad_input.no_scenario_in_directory
+         COMMAND ${CMAKE_COMMAND} -DTANDEM=$<TARGET_FILE:tandem> -DCOMMAND=test
+                 -DFILE=${CMAKE_CURRENT_SOURCE_DIR}/data/meshes
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_bad_input.cmake)
+add_test(NAME cli.test_bad_input.scenario_does_not_load
+         COMMAND ${CMAKE_COMMAND} -DTANDEM=$<TARGET_FILE:tandem> -DCOMMAND=test
+                 -DFILE=${CMAKE_CURRENT_SOURCE_DIR}/data/scenarios/bad/expect_visible_fraction_range.yaml
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_bad_input.cmake)
+add_test(NAME cli.test_bad_input.unknown_option COMMAND tandem test ${PROJECT_SOURCE_DIR}/scenarios --bogus)
+set_tests_properties(cli.test_bad_input.unknown_option PROPERTIES PASS_REGULAR_EXPRESSION "unknown option '--bogus'")
+add_test(NAME cli.test_bad_input.no_path COMMAND tandem test)
+set_tests_properties(cli.test_bad_input.no_path PROPERTIES PASS_REGULAR_EXPRESSION "expects at least one PATH")
 
 # Bad input: exit code 2, one message naming the file and the line, no
 # partial output. One test per file of test data (data, not sources, so a

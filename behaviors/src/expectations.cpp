@@ -1,5 +1,8 @@
 #include <tandem/behaviors/expectations.hpp>
 
+#include "eye_expectations.hpp"
+#include "pose_expectations.hpp"
+
 #include <tandem/twin/human_body.hpp>
 
 #include <algorithm>
@@ -69,6 +72,7 @@ std::vector<ExpectationResult> checkExpectations(const twin::Expectations& expec
                            (*expected.success ? "success" : "failure")});
   }
   const twin::Scene& scene = world.scene();
+  detail::EyeViews views(world);  // renders only when an expectation needs the eye's view
   for (const auto& e : expected.objects) {
     const twin::ObjectSpec* obj = scene.findObject(e.object);
     if (!obj) {
@@ -122,6 +126,9 @@ std::vector<ExpectationResult> checkExpectations(const twin::Expectations& expec
                                 : std::string("no step placed this object")});
     }
     if (e.max_turn_error || e.max_pivot_motion || e.max_tilt) checkPivots(e, report, results);
+    if (!e.faces_eye.empty()) detail::checkFacesEye(e, world, views, results);
+    if (!e.hidden_from.empty()) detail::checkHiddenFrom(e, world, views, results);
+    detail::checkPoseAndHold(e, world, results);
   }
   return results;
 }

@@ -327,6 +327,21 @@ const BadCase kBadCases[] = {
     BadCase{"pregrasp_not_transport.yaml", "sequence[0].pregrasp", "only a transport step (make_accessible) takes pregrasp"},
     BadCase{"pregrasp_not_map.yaml", "sequence[0].pregrasp", "expected a map"},
     BadCase{"expect_turn_error_range.yaml", "expectations.objects[0].max_turn_error", "expected an angle in [0, 180deg]"},
+    // Expectations from a human's eye, and on the pose and hold after the run.
+    BadCase{"expect_faces_unknown_human.yaml", "expectations.objects[0].faces_eye", "unknown human \"bob\""},
+    BadCase{"expect_hidden_unknown_human.yaml", "expectations.objects[0].hidden_from", "unknown human \"bob\""},
+    BadCase{"expect_front_angle_range.yaml", "expectations.objects[0].max_front_angle", "expected an angle in [0, 180deg]"},
+    BadCase{"expect_visible_fraction_range.yaml", "expectations.objects[0].min_visible_fraction", "expected a fraction in [0, 1], got 1.5"},
+    BadCase{"expect_hidden_fraction_range.yaml", "expectations.objects[0].max_visible_fraction", "expected a fraction in [0, 1], got -0.1"},
+    BadCase{"expect_hidden_effort_unknown.yaml", "expectations.objects[0].hidden_effort", "expected an effort to see: none, head, torso or whole_body, got \"arm\""},
+    BadCase{"expect_refinement_alone.yaml", "expectations.objects[0].max_front_angle", "refines faces_eye"},
+    BadCase{"expect_faces_and_hidden.yaml", "expectations.objects[0].hidden_from", "cannot both face alice's eye and be hidden from it"},
+    BadCase{"expect_top_tilt_range.yaml", "expectations.objects[0].max_top_tilt", "expected an angle in [0, 180deg]"},
+    BadCase{"expect_top_tilt_min_above_max.yaml", "expectations.objects[0].min_top_tilt", "exceeds max_top_tilt"},
+    BadCase{"expect_held_not_bool.yaml", "expectations.objects[0].held", "expected true or false"},
+    BadCase{"expect_grasp_offset_negative.yaml", "expectations.objects[0].max_grasp_offset", "expected a number >= 0"},
+    BadCase{"expect_grasp_offset_min_above_max.yaml", "expectations.objects[0].min_grasp_offset", "min_grasp_offset 0.05 m exceeds max_grasp_offset 0.02 m"},
+    BadCase{"expect_grasp_offset_not_held.yaml", "expectations.objects[0].max_grasp_offset", "says held: false"},
 };
 
 INSTANTIATE_TEST_SUITE_P(EveryBadInputClass, BadScenarioTest, ::testing::ValuesIn(kBadCases),

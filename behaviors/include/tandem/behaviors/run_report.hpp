@@ -92,7 +92,7 @@ struct StepReport {
 
 struct ExpectationResult {
   std::string object;
-  std::string check;     ///< "on_support", "reachable_by", "min_clearance", "max_settle_motion", "success"
+  std::string check;     ///< the key checked: "success", "on_support", "faces_eye", "held", ...
   bool passed{false};
   std::string detail;    ///< the measured value and the limit, in words
 };

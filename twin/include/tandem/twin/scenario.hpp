@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,6 +51,13 @@ struct StepSpec {
   int line{0};          ///< line of the step in the scenario file
 };
 
+/// A human's effort to see (Pandey et al. 2012, §III-E), least first: the
+/// levels an expectation can name (`hidden_effort`).
+enum class SeeEffort { none, head, torso, whole_body };
+
+/// rad (60°): the paper's Φ and θ bounds for an object facing the eye (§III-F).
+inline constexpr double kDefaultMaxFaceAngle = 60.0 * std::numbers::pi / 180.0;
+
 /// What must hold for one object once the sequence has run.
 struct ObjectExpectation {
   std::string object;
@@ -64,6 +72,32 @@ struct ObjectExpectation {
   std::optional<double> max_pivot_motion;
   /// rad: its top vector's tilt from the vertical after each pregrasp_rotate (not tipped).
   std::optional<double> max_tilt;
+
+  // --- from a human's eye, on the world after the run (issue 6) ---
+  /// A human: the object's front within max_front_angle and its top within
+  /// max_top_angle of that human's eye (Pandey et al. 2012, §III-F), and its
+  /// visible fraction from the eye, rendered with everything drawn (robot
+  /// included), at least min_visible_fraction. Empty = unchecked.
+  std::string faces_eye;
+  double max_front_angle{kDefaultMaxFaceAngle};  ///< rad, in [0, π]
+  double max_top_angle{kDefaultMaxFaceAngle};    ///< rad, in [0, π]
+  double min_visible_fraction{0.9};              ///< in [0, 1]
+  /// A human: the visible fraction from that human's eye (rendered,
+  /// everything drawn) at most max_visible_fraction. Empty = unchecked.
+  std::string hidden_from;
+  double max_visible_fraction{0.05};  ///< in [0, 1]
+  /// With hidden_from: the object's centre-of-mass cell is also unseen, in
+  /// the human's Mightability see map, at this effort level and below.
+  std::optional<SeeEffort> hidden_effort;
+
+  // --- the object's pose and hold after the run ---
+  std::optional<double> max_top_tilt;  ///< rad: its top vector within this of world up (upright)
+  std::optional<double> min_top_tilt;  ///< rad: its top vector at least this from world up (laid down)
+  std::optional<bool> held;            ///< in the robot's gripper (true) or not (false)
+  /// m: for a held object, |TCP − centre of mass| in the world (the TCP is
+  /// robot.arm.tip_link with robot.arm.tool).
+  std::optional<double> min_grasp_offset;
+  std::optional<double> max_grasp_offset;
 };
 
 struct Expectations {
