@@ -6,6 +6,7 @@
 // p95_ms (nearest rank), max_ms and the fraction of seeds that found a plan.
 #include <tandem/behaviors/task_config.hpp>
 #include <tandem/planner/planner.hpp>
+#include <tandem/twin/asset_resolver.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/world.hpp>
 
@@ -15,8 +16,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 namespace {
 
@@ -25,10 +31,26 @@ struct TaskStep {
   std::size_t step;      // index into its sequence
 };
 
-// Every planned task's scenario step: make_accessible (three objects) and place (two).
+// Every planned task's scenario step: make_accessible (three objects), place
+// (two) and hide (two: upright, then laid down).
 const TaskStep kSteps[] = {{"make_accessible_three.yaml", 0}, {"make_accessible_three.yaml", 1},
                            {"make_accessible_three.yaml", 2}, {"place_on_box.yaml", 0},
-                           {"place_on_box.yaml", 1}};
+                           {"place_on_box.yaml", 1},          {"hide_two.yaml", 0},
+                           {"hide_two.yaml", 1}};
+
+// The scenario's scene and steps; its expectations are not needed here, so
+// they are cut off (a copy in the temp directory, assets from scenarios/):
+// the bench then runs whatever expectation keys the loader knows.
+tandem::twin::Scenario loadSteps(const std::string& name) {
+  const std::string dir = std::string(TANDEM_SOURCE_DIR) + "/scenarios";
+  std::ifstream in(dir + "/" + name);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string all = text.str();
+  const std::string copy = (std::filesystem::temp_directory_path() / ("tandem_bench_" + std::to_string(::getpid()) + "_" + name)).string();
+  std::ofstream(copy) << all.substr(0, all.find("\nexpectations:")) << "\n";
+  return tandem::twin::loadScenario(copy, tandem::twin::AssetResolver({dir}));
+}
 
 int seedCount() {
   const char* v = std::getenv("TANDEM_BENCH_PLAN_SEEDS");
@@ -38,8 +60,7 @@ int seedCount() {
 
 void BM_TaskPlanTimes(benchmark::State& state) {
   const TaskStep& ts = kSteps[static_cast<std::size_t>(state.range(0))];
-  const tandem::twin::Scenario s =
-      tandem::twin::loadScenario(std::string(TANDEM_SOURCE_DIR) + "/scenarios/" + ts.scenario, {});
+  const tandem::twin::Scenario s = loadSteps(ts.scenario);
   tandem::twin::World world(s.scene);
   world.settle();
   tandem::planner::Planner planner(s.scene);
@@ -67,6 +88,6 @@ void BM_TaskPlanTimes(benchmark::State& state) {
   state.counters["success"] = static_cast<double>(found) / seeds;
   state.SetLabel(request.task + " " + request.object);
 }
-BENCHMARK(BM_TaskPlanTimes)->DenseRange(0, 4)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TaskPlanTimes)->DenseRange(0, 6)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace

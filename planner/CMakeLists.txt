@@ -21,6 +21,7 @@ tandem_add_module(planner
     src/human_maps.cpp
     src/make_accessible.cpp
     src/place.cpp
+    src/hide.cpp
     src/mesh_queries.cpp
     src/mightability_grid.cpp
     src/mightability_map.cpp

@@ -53,6 +53,7 @@ tandem_add_test_suite(tandem_planner_tests
   planner/test_panda_ik.cpp
   planner/test_pivot_path.cpp
   planner/test_place.cpp
+  planner/test_hide.cpp
   planner/test_pregrasp_sweep_agreement.cpp
   planner/test_pregrasp_posture.cpp
   planner/test_robot_model.cpp
@@ -86,6 +87,7 @@ tandem_add_test_suite(tandem_behaviors_tests
   behaviors/test_twin_first.cpp
   behaviors/test_pregrasp_steps.cpp
   behaviors/test_place_steps.cpp
+  behaviors/test_hide_steps.cpp
 )
 
 # --- end-to-end: the CLI on scenario files -----------------------------------
@@ -104,6 +106,29 @@ add_test(NAME scenario.place_on_box
                  --out ${CMAKE_CURRENT_BINARY_DIR}/scenario_place_on_box)
 set_tests_properties(scenario.place_on_box PROPERTIES TIMEOUT 300
                      ENVIRONMENT "TANDEM_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/knowledge_cache")
+
+# hide: the flat box hidden upright behind a low box, the standing book laid
+# down (Fig. 10). Its expectations use the keys the issue-6 `test` branch
+# adds (hidden_from, max_top_tilt, min_top_tilt); until the sources know
+# them the run is registered but disabled (the planner is tested in
+# planner/test_hide.cpp meanwhile).
+add_test(NAME scenario.hide_two
+         COMMAND tandem run ${PROJECT_SOURCE_DIR}/scenarios/hide_two.yaml --no-images
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/scenario_hide_two)
+set_tests_properties(scenario.hide_two PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "TANDEM_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/knowledge_cache")
+file(GLOB_RECURSE expectation_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/twin/src/*.cpp
+                                                        ${PROJECT_SOURCE_DIR}/behaviors/src/*.cpp)
+set(knows_hidden_from FALSE)
+foreach(source IN LISTS expectation_sources)
+  file(STRINGS ${source} hit REGEX "\"hidden_from\"")
+  if(hit)
+    set(knows_hidden_from TRUE)
+  endif()
+endforeach()
+if(NOT knows_hidden_from)
+  set_tests_properties(scenario.hide_two PROPERTIES DISABLED TRUE)
+endif()
 
 # Pre-grasp rotation: the kettle pivoted on the table (its own step, then a
 # make_accessible), and inserted automatically before a make_accessible whose

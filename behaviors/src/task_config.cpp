@@ -75,14 +75,39 @@ const std::map<std::string, ParamField>& placeFields() {
   return fields;
 }
 
+/// hide: `effort` is the level up to which the human must not see the
+/// object, as a whole number (the step params are numbers): 0 none, 1 head,
+/// 2 torso, 3 whole_body, 4 displacement (effort_level.hpp).
+const std::map<std::string, ParamField>& hideFields() {
+  using R = planner::TaskRequest;
+  static const std::map<std::string, ParamField> fields = {
+      {"effort", {[](R& r, double v) { r.hide.effort = static_cast<planner::EffortLevel>(static_cast<int>(v)); }, 0,
+                  static_cast<double>(planner::kEffortLevelCount - 1)}},
+      {"grid_step", {[](R& r, double v) { r.hide.grid_step = v; }, 0.005, 1.0}},
+      {"edge_margin", {[](R& r, double v) { r.hide.edge_margin = v; }, 0.0, 0.5}},
+      {"min_clearance", {[](R& r, double v) { r.hide.min_clearance = v; }, 0.0, 1.0}},
+      {"max_upright_error", {[](R& r, double v) { r.hide.max_upright_error = v; }, 0.0, M_PI}},
+      {"yaw_step", {[](R& r, double v) { r.hide.yaw_step = v; }, 0.01, 2 * M_PI}},
+      {"drop_height", {[](R& r, double v) { r.hide.drop_height = v; }, 0.0, 0.05}},
+      {"max_visible_fraction", {[](R& r, double v) { r.hide.max_visible_fraction = v; }, 0.0, 1.0}},
+      {"approach_distance", {[](R& r, double v) { r.hide.motion.approach_distance = v; }, 0.0, 0.5}},
+      {"lift_height", {[](R& r, double v) { r.hide.motion.lift_height = v; }, 0.0, 0.5}},
+      {"velocity_scale", {[](R& r, double v) { r.hide.motion.velocity_scale = v; }, 0.01, 1.0}},
+      {"max_grasps", {[](R& r, double v) { r.hide.motion.max_grasps = static_cast<std::size_t>(v); }, 1, 1e4}},
+  };
+  return fields;
+}
+
 /// Parameters counted in whole numbers (a fraction is a mistake, not rounded).
 bool wholeNumber(const std::string& name) {
-  return name == "cost_joint" || name == "max_triplets" || name == "max_grasps" || name == "relax_upright";
+  return name == "cost_joint" || name == "max_triplets" || name == "max_grasps" || name == "relax_upright" ||
+         name == "effort";
 }
 
 const std::map<std::string, ParamField>& fieldsOf(const std::string& task) {
   if (task == "pregrasp_rotate") return pregraspRotateFields();
   if (task == "place") return placeFields();
+  if (task == "hide") return hideFields();
   return makeAccessibleFields();
 }
 
@@ -97,7 +122,7 @@ planner::TaskRequest makeTaskRequest(const twin::Scenario& scenario, const twin:
   r.support = step.support;
   r.seed = seed;
   const std::string where = where_step + ".params.";
-  // make_accessible, pregrasp_rotate and place have planners; other tasks take make_accessible's names for now.
+  // make_accessible, pregrasp_rotate, place and hide have planners; other tasks take make_accessible's names for now.
   const auto& fields = fieldsOf(step.task);
   for (const auto& [name, param] : step.params) {
     auto it = fields.find(name);
@@ -112,7 +137,7 @@ planner::TaskRequest makeTaskRequest(const twin::Scenario& scenario, const twin:
                              "expected a value in [" + std::to_string(it->second.min) + ", " +
                                  std::to_string(it->second.max) + "], got " + std::to_string(param.value));
     }
-    if ((step.task == "pregrasp_rotate" || step.task == "place") && wholeNumber(name) && param.value != std::floor(param.value)) {
+    if ((step.task == "pregrasp_rotate" || step.task == "place" || step.task == "hide") && wholeNumber(name) && param.value != std::floor(param.value)) {
       throw twin::InputError(scenario.source_path, param.line, where + name,
                              "expected a whole number, got " + std::to_string(param.value));
     }

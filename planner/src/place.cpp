@@ -6,6 +6,7 @@
 // places PL on the named top, the placement poses (footprint and clearance),
 // grasps GL with IK at the pick, then IK and collision at the placement and
 // the paths last (expensive, Fig. 6).
+#include "placement_search.hpp"
 #include "support_places.hpp"
 #include "task_search.hpp"
 #include "tasks.hpp"
@@ -14,9 +15,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <sstream>
-#include <tuple>
 
 namespace tandem::planner::detail {
 
@@ -29,23 +27,7 @@ struct PlaceCandidate {
   int grasp{-1};
 };
 
-struct Orientation {
-  const StablePlacement* placement;
-  double yaw;  // rad about the vertical
-  double upright_error;  // rad
-};
-
-std::string degrees(double rad) {
-  std::ostringstream out;
-  out << std::lround(rad * 180.0 / M_PI) << "°";
-  return out.str();
-}
-
-std::string centimetres(double m) {
-  std::ostringstream out;
-  out << m * 100.0 << " cm";
-  return out.str();
-}
+using Orientation = PlacementOrientation;
 
 Stage<PlaceCandidate> stage(const std::string& name, StageKind kind) {
   Stage<PlaceCandidate> s;
@@ -70,7 +52,8 @@ class PlaceSearch {
  public:
   PlaceSearch(PlaceContext& ctx, const twin::SupportTop& top)
       : ctx_(ctx), P_(ctx.request.place), top_(top), world_(ctx.motion.checker.world()),
-        X_start_(world_.objectPose(ctx.object.name)), robot_bodies_(world_.robotBodyNames()) {
+        X_start_(world_.objectPose(ctx.object.name)), robot_bodies_(world_.robotBodyNames()),
+        checks_(ctx.motion, ctx.knowledge, P_.motion.max_grasps) {
     const int yaw_count = std::max(1, static_cast<int>(std::lround(2 * M_PI / P_.yaw_step)));
     for (const auto& sp : ctx.knowledge.placements) {
       const double err = uprightError(sp, ctx.object.top);
@@ -109,7 +92,7 @@ class PlaceSearch {
     Stage<PlaceCandidate> up = stage("upright", StageKind::filter);
     up.check = [this](const PlaceCandidate& c, std::size_t) -> Rejection {
       if (orientations_[static_cast<std::size_t>(c.orientation)].upright_error > P_.max_upright_error) {
-        return "tilts its top more than " + degrees(P_.max_upright_error) + " from upright";
+        return "tilts its top more than " + degreesText(P_.max_upright_error) + " from upright";
       }
       return keep;
     };
@@ -125,7 +108,7 @@ class PlaceSearch {
     };
     pl.subject = "orientation of the " + obj;
     pl.when_empty = "has no place on " + support + "'s top" + (hasRegion(P_) ? " inside the region" : "") +
-                    " (grid " + centimetres(P_.grid_step) + ", edge margin " + centimetres(P_.edge_margin) + ")";
+                    " (grid " + centimetresText(P_.grid_step) + ", edge margin " + centimetresText(P_.edge_margin) + ")";
     t.stages.push_back(pl);
 
     Stage<PlaceCandidate> poses = stage("placement_poses", StageKind::filter);
@@ -181,8 +164,8 @@ class PlaceSearch {
   }
 
   [[nodiscard]] Plan plan(const PlaceCandidate& c) {
-    const PickMotion& pick = *picks_.at(c.grasp).motion;
-    const PlaceMotion& place = *places_memo_.at(key(c)).motion;
+    const PickMotion& pick = checks_.pickMotion(c.grasp);
+    const PlaceMotion& place = checks_.placeMotion(key(c));
     Plan plan;
     plan.task = "place";
     plan.object = ctx_.object.name;
@@ -198,17 +181,7 @@ class PlaceSearch {
   }
 
  private:
-  template <class M>
-  struct Memo {
-    std::optional<M> motion;
-    Rejection why;
-  };
-  using Key = std::tuple<int, int, int>;
-  static Key key(const PlaceCandidate& c) { return {c.orientation, c.place, c.grasp}; }
-
-  static std::string firstReason(const StageReport& r, const std::string& fallback) {
-    return r.rejections.empty() ? fallback : r.rejections.begin()->first;
-  }
+  static PickPlaceChecks::Key key(const PlaceCandidate& c) { return {c.orientation, c.place, c.grasp}; }
 
   Rejection checkPose(const PlaceCandidate& c) {
     const Orientation& o = orientations_[static_cast<std::size_t>(c.orientation)];
@@ -218,76 +191,14 @@ class PlaceSearch {
     for (const auto& v : fp) {
       if (!insideRegion(P_, v)) return "puts the footprint outside the region";
     }
-    world_.setObjectPose(ctx_.object.name, pose(c));
     // The robot moves away; everything else must stay min_clearance off.
-    std::set<std::string> ignore = robot_bodies_;
-    ignore.insert(top_.body);
-    ignore.insert("floor");
-    const std::vector<twin::Contact> near = world_.objectContacts(ctx_.object.name, P_.min_clearance, ignore);
-    world_.setObjectPose(ctx_.object.name, X_start_);
-    if (near.empty()) return keep;
-    const std::string self = twin::objectBody(ctx_.object.name);
-    const std::string& other = near.front().body_a == self ? near.front().body_b : near.front().body_a;
-    return "is too close to " + other.substr(other.find('/') + 1) + " (under " + centimetres(P_.min_clearance) + ")";
+    return clearanceAt(world_, ctx_.object.name, pose(c), X_start_, top_.body, robot_bodies_, P_.min_clearance);
   }
 
-  Rejection checkPick(int grasp) {
-    auto it = picks_.find(grasp);
-    if (it == picks_.end()) {
-      Memo<PickMotion> m;
-      if (picked_ >= P_.motion.max_grasps) {
-        m.why = "is beyond max_grasps (" + std::to_string(P_.motion.max_grasps) + " grasps kept)";
-      } else {
-        StageReport scratch;
-        m.motion = planPick(ctx_.motion, ctx_.knowledge.grasps[static_cast<std::size_t>(grasp)], scratch);
-        if (m.motion) {
-          ++picked_;
-        } else {
-          m.why = "has " + firstReason(scratch, "no IK at the grasp");
-        }
-      }
-      it = picks_.emplace(grasp, std::move(m)).first;
-    }
-    return it->second.why;
-  }
-
-  Rejection checkPlace(const PlaceCandidate& c) {
-    auto it = places_memo_.find(key(c));
-    if (it == places_memo_.end()) {
-      Memo<PlaceMotion> m;
-      StageReport ik, carry;
-      m.motion = planPlace(ctx_.motion, *picks_.at(c.grasp).motion, pose(c), ik, carry);
-      if (!m.motion) m.why = "has " + firstReason(ik, firstReason(carry, "no placement motion"));
-      it = places_memo_.emplace(key(c), std::move(m)).first;
-    }
-    return it->second.why;
-  }
-
-  Rejection checkApproach(int grasp) {
-    auto it = approach_.find(grasp);
-    if (it == approach_.end()) {
-      StageReport scratch;
-      Rejection why;
-      if (!planApproachPath(ctx_.motion, *picks_.at(grasp).motion, scratch)) {
-        why = "has " + firstReason(scratch, "no path to the pre-grasp");
-      }
-      it = approach_.emplace(grasp, why).first;
-    }
-    return it->second;
-  }
-
-  Rejection checkReturn(const PlaceCandidate& c) {
-    auto it = return_.find(key(c));
-    if (it == return_.end()) {
-      StageReport scratch;
-      Rejection why;
-      if (!planReturnPath(ctx_.motion, *places_memo_.at(key(c)).motion, pose(c), scratch)) {
-        why = "has " + firstReason(scratch, "no path back to the start");
-      }
-      it = return_.emplace(key(c), why).first;
-    }
-    return it->second;
-  }
+  Rejection checkPick(int grasp) { return checks_.pick(grasp); }
+  Rejection checkPlace(const PlaceCandidate& c) { return checks_.place(key(c), c.grasp, pose(c)); }
+  Rejection checkApproach(int grasp) { return checks_.approach(grasp); }
+  Rejection checkReturn(const PlaceCandidate& c) { return checks_.back(key(c), pose(c)); }
 
   PlaceContext& ctx_;
   const PlaceParams& P_;
@@ -297,11 +208,7 @@ class PlaceSearch {
   const std::set<std::string> robot_bodies_;
   std::vector<Orientation> orientations_;
   std::vector<Eigen::Vector2d> places_;
-  std::map<int, Memo<PickMotion>> picks_;
-  std::size_t picked_{0};
-  std::map<Key, Memo<PlaceMotion>> places_memo_;
-  std::map<int, Rejection> approach_;
-  std::map<Key, Rejection> return_;
+  PickPlaceChecks checks_;
 };
 
 }  // namespace

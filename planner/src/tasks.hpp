@@ -5,21 +5,26 @@
 #include "pick_place_motion.hpp"
 
 #include <tandem/planner/mightability_map.hpp>
+#include <tandem/planner/visibility_score.hpp>
 
 #include <map>
+#include <memory>
 #include <string>
 #include <utility>
 
 namespace tandem::planner::detail {
 
 /// The human's Mightability maps a Planner keeps between make_accessible
-/// plans, one per (human, object) since a map ignores the object it moves.
+/// and hide plans, one per (human, object) since a map ignores the object it moves.
 struct KeptMaps {
   struct Entry {
     MightabilityMap map;
     std::string statics;  ///< staticsSignature() of the scene it was built in
   };
   std::map<std::pair<std::string, std::string>, Entry> entries;
+  /// The eye renderer hide scores its placements with, kept because making
+  /// its EGL context costs about a second; each plan sets its scene afresh.
+  std::unique_ptr<VisibilityScorer> eye_scorer;
 };
 
 struct TaskContext {
@@ -47,6 +52,24 @@ struct PlaceContext {
 /// result's stages are the hierarchy report's, the plan's `relaxed` its
 /// relaxed constraints, a failure's reason its failure sentence.
 [[nodiscard]] PlanResult planPlaceTask(PlaceContext& ctx);
+
+/// What hide needs: the human it hides the object from (pose as currently
+/// believed) and the Planner's kept Mightability maps (null: built afresh).
+struct HideContext {
+  const TaskRequest& request;
+  const twin::ObjectSpec& object;
+  const twin::HumanSpec& human;
+  const ObjectKnowledge& knowledge;
+  MotionContext& motion;
+  KeptMaps* kept_maps{nullptr};
+  SearchMode search{SearchMode::hierarchy};
+};
+
+/// hide: the object on a support top where request.hide.effort does not let
+/// the human see it (the Mightability see map at its centre of mass, then a
+/// render from the eye), upright when one hides it, searched with the
+/// constraint hierarchy; reported as planPlaceTask's.
+[[nodiscard]] PlanResult planHideTask(HideContext& ctx);
 
 /// What pregrasp_rotate needs besides the motion context: no human, the
 /// arm's model and its analytic IK (null for an arm that is not Panda-class).

@@ -47,7 +47,7 @@ struct PlannerOptions {
 };
 
 struct TaskRequest {
-  std::string task;     ///< "make_accessible", "pregrasp_rotate" or "place" (other tasks come with later issues)
+  std::string task;     ///< "make_accessible", "pregrasp_rotate", "place" or "hide" (other tasks come with later issues)
   std::string object;
   std::string human;
   std::string support;  ///< place: the target support
@@ -55,6 +55,7 @@ struct TaskRequest {
   MakeAccessibleParams make_accessible;
   PregraspRotateParams pregrasp_rotate;
   PlaceParams place;
+  HideParams hide;
 };
 
 class Planner {

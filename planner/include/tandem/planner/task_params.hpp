@@ -1,6 +1,8 @@
 #pragma once
 // Task parameters with the paper's defaults; a scenario step may override
 // any of them by name (behaviors maps the names onto these fields).
+#include <tandem/planner/effort_level.hpp>
+
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -113,6 +115,34 @@ struct VisibleFractionBands {
   ScoreBand give{0.9, 1.1};
   ScoreBand make_accessible{0.9, 1.0};
   ScoreBand hide{-0.1, 0.05};
+};
+
+/// hide (Pandey et al. 2012, §IV "Hide an object from the human": "place the
+/// object somewhere on a support plane, so that the human cannot see it,
+/// with a particular effort level. There will be no constraint about
+/// maintaining the object upright or reachability by the human"): on any
+/// support top where the human does not see it at `effort` or less. Any
+/// orientation is allowed, but an upright one is preferred: the `upright`
+/// constraint is relaxed (the plan's `relaxed` lists it) only when no upright
+/// placement hides the object (§V, Fig. 10: "no orientation is allowing the
+/// object to put upright to hide").
+struct HideParams {
+  /// The effort up to which the human must not see the object. Default
+  /// `none`, the least: hidden from where the human looks now, as in Fig. 10
+  /// (the paper leaves the level to the task); a higher level also hides it
+  /// from the head's, torso's, ... reorientations (the levels nest).
+  EffortLevel effort{EffortLevel::none};
+  double grid_step{0.04};           ///< m: spacing of candidate places on support tops
+  double edge_margin{0.02};         ///< m: footprint to the support's edge
+  double min_clearance{0.03};       ///< m: surface distance to every other object
+  double max_upright_error{10.0 * M_PI / 180.0};  ///< rad: top vector vs world up, for `upright`
+  double yaw_step{M_PI / 4.0};      ///< rad: turns of each stable placement about the vertical
+  double drop_height{0.002};        ///< m: the object is released this far above the top
+  /// The largest visible fraction from the human's eye (rendered, the
+  /// Mightability map checks only the centre-of-mass cell): the hide band's
+  /// maximum (VisibleFractionBands::hide).
+  double max_visible_fraction{VisibleFractionBands{}.hide.max};
+  MotionParams motion;
 };
 
 /// Allowed deviations of a frame's front and top from the human's eye

@@ -1,0 +1,166 @@
+#pragma once
+// The pieces the constraint-hierarchy tasks that put an object down share
+// (place, hide): an orientation of a stable placement, the words of their
+// rejections, the clearance test of a placement pose and the memoized
+// expensive motion checks (IK at the pick and the placement, the approach
+// and return paths), each computed once per key so the stages stay pure
+// functions of their candidates (hierarchy_stage.hpp). Private to the planner.
+#include "pick_place_motion.hpp"
+
+#include <tandem/planner/hierarchy_stage.hpp>
+#include <tandem/planner/object_knowledge.hpp>
+#include <tandem/planner/stable_placements.hpp>
+
+#include <cmath>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <tuple>
+
+namespace tandem::planner::detail {
+
+/// A stable placement turned about the vertical.
+struct PlacementOrientation {
+  const StablePlacement* placement;
+  double yaw;            ///< rad about the vertical
+  double upright_error;  ///< rad, top vector vs world up
+};
+
+/// "45°": rad rounded to whole degrees.
+inline std::string degreesText(double rad) {
+  std::ostringstream out;
+  out << std::lround(rad * 180.0 / M_PI) << "°";
+  return out.str();
+}
+
+/// "4 cm": m in centimetres.
+inline std::string centimetresText(double m) {
+  std::ostringstream out;
+  out << m * 100.0 << " cm";
+  return out.str();
+}
+
+/// The name after "kind/" in a body name ("support/box" → "box").
+inline std::string bodyLabel(const std::string& body) { return body.substr(body.find('/') + 1); }
+
+/// Whether `object` at X_W (world) keeps `min_clearance` (m) from every body
+/// but the robot (it moves away), `support_body` and the floor: the object is
+/// put there and back to X_W_start. Rejection: "is too close to <body> (under N cm)".
+inline Rejection clearanceAt(twin::World& world, const std::string& object, const twin::Pose& X_W,
+                             const twin::Pose& X_W_start, const std::string& support_body,
+                             const std::set<std::string>& robot_bodies, double min_clearance) {
+  world.setObjectPose(object, X_W);
+  std::set<std::string> ignore = robot_bodies;
+  ignore.insert(support_body);
+  ignore.insert("floor");
+  const std::vector<twin::Contact> near = world.objectContacts(object, min_clearance, ignore);
+  world.setObjectPose(object, X_W_start);
+  if (near.empty()) return keep;
+  const std::string self = twin::objectBody(object);
+  const std::string& other = near.front().body_a == self ? near.front().body_b : near.front().body_a;
+  return "is too close to " + bodyLabel(other) + " (under " + centimetresText(min_clearance) + ")";
+}
+
+/// The expensive motion checks of a pick-and-place, memoized: a pick per
+/// grasp (index into knowledge.grasps), a placement and its return path per
+/// candidate key (the task's indices, e.g. orientation, place, grasp). A
+/// placement or return check needs its grasp's pick to have passed, and a
+/// return check its placement (the stages' order guarantees it).
+class PickPlaceChecks {
+ public:
+  using Key = std::tuple<int, int, int>;
+
+  PickPlaceChecks(MotionContext& motion, const ObjectKnowledge& knowledge, std::size_t max_grasps)
+      : motion_(motion), knowledge_(knowledge), max_grasps_(max_grasps) {}
+
+  /// IK and collision at the grasp where the object stands; at most
+  /// max_grasps picks pass (the first ones asked for).
+  Rejection pick(int grasp) {
+    auto it = picks_.find(grasp);
+    if (it == picks_.end()) {
+      Memo<PickMotion> m;
+      if (picked_ >= max_grasps_) {
+        m.why = "is beyond max_grasps (" + std::to_string(max_grasps_) + " grasps kept)";
+      } else {
+        StageReport scratch;
+        m.motion = planPick(motion_, knowledge_.grasps[static_cast<std::size_t>(grasp)], scratch);
+        if (m.motion) {
+          ++picked_;
+        } else {
+          m.why = "has " + firstReason(scratch, "no IK at the grasp");
+        }
+      }
+      it = picks_.emplace(grasp, std::move(m)).first;
+    }
+    return it->second.why;
+  }
+
+  /// IK and collision at the placement X_W_place with the grasp's pick, and the carry path.
+  Rejection place(const Key& key, int grasp, const twin::Pose& X_W_place) {
+    auto it = places_.find(key);
+    if (it == places_.end()) {
+      Memo<PlaceMotion> m;
+      StageReport ik, carry;
+      m.motion = planPlace(motion_, *picks_.at(grasp).motion, X_W_place, ik, carry);
+      if (!m.motion) m.why = "has " + firstReason(ik, firstReason(carry, "no placement motion"));
+      it = places_.emplace(key, std::move(m)).first;
+    }
+    return it->second.why;
+  }
+
+  /// The free-space path from the start to the grasp's pre-grasp.
+  Rejection approach(int grasp) {
+    auto it = approach_.find(grasp);
+    if (it == approach_.end()) {
+      StageReport scratch;
+      Rejection why;
+      if (!planApproachPath(motion_, *picks_.at(grasp).motion, scratch)) {
+        why = "has " + firstReason(scratch, "no path to the pre-grasp");
+      }
+      it = approach_.emplace(grasp, why).first;
+    }
+    return it->second;
+  }
+
+  /// The free-space path from the placement's retreat back to the start.
+  Rejection back(const Key& key, const twin::Pose& X_W_place) {
+    auto it = return_.find(key);
+    if (it == return_.end()) {
+      StageReport scratch;
+      Rejection why;
+      if (!planReturnPath(motion_, *places_.at(key).motion, X_W_place, scratch)) {
+        why = "has " + firstReason(scratch, "no path back to the start");
+      }
+      it = return_.emplace(key, why).first;
+    }
+    return it->second;
+  }
+
+  /// The pick and placement motions of a candidate that passed every check.
+  [[nodiscard]] const PickMotion& pickMotion(int grasp) const { return *picks_.at(grasp).motion; }
+  [[nodiscard]] const PlaceMotion& placeMotion(const Key& key) const { return *places_.at(key).motion; }
+
+ private:
+  template <class M>
+  struct Memo {
+    std::optional<M> motion;
+    Rejection why;
+  };
+
+  static std::string firstReason(const StageReport& r, const std::string& fallback) {
+    return r.rejections.empty() ? fallback : r.rejections.begin()->first;
+  }
+
+  MotionContext& motion_;
+  const ObjectKnowledge& knowledge_;
+  std::size_t max_grasps_;
+  std::map<int, Memo<PickMotion>> picks_;
+  std::size_t picked_{0};
+  std::map<Key, Memo<PlaceMotion>> places_;
+  std::map<int, Rejection> approach_;
+  std::map<Key, Rejection> return_;
+};
+
+}  // namespace tandem::planner::detail
