@@ -53,6 +53,7 @@ tandem_add_test_suite(tandem_planner_tests
   planner/test_panda_ik.cpp
   planner/test_pivot_path.cpp
   planner/test_place.cpp
+  planner/test_hide.cpp
   planner/test_pregrasp_sweep_agreement.cpp
   planner/test_pregrasp_posture.cpp
   planner/test_robot_model.cpp
@@ -87,6 +88,7 @@ tandem_add_test_suite(tandem_behaviors_tests
   behaviors/test_pregrasp_steps.cpp
   behaviors/test_place_steps.cpp
   behaviors/test_expectations_view.cpp
+  behaviors/test_hide_steps.cpp
 )
 
 # --- end-to-end: the CLI on scenario files -----------------------------------
