@@ -16,13 +16,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
-#include <unistd.h>
 
 namespace {
 
@@ -38,18 +34,9 @@ const TaskStep kSteps[] = {{"make_accessible_three.yaml", 0}, {"make_accessible_
                            {"place_on_box.yaml", 1},          {"hide_two.yaml", 0},
                            {"hide_two.yaml", 1}};
 
-// The scenario's scene and steps; its expectations are not needed here, so
-// they are cut off (a copy in the temp directory, assets from scenarios/):
-// the bench then runs whatever expectation keys the loader knows.
 tandem::twin::Scenario loadSteps(const std::string& name) {
   const std::string dir = std::string(TANDEM_SOURCE_DIR) + "/scenarios";
-  std::ifstream in(dir + "/" + name);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string all = text.str();
-  const std::string copy = (std::filesystem::temp_directory_path() / ("tandem_bench_" + std::to_string(::getpid()) + "_" + name)).string();
-  std::ofstream(copy) << all.substr(0, all.find("\nexpectations:")) << "\n";
-  return tandem::twin::loadScenario(copy, tandem::twin::AssetResolver({dir}));
+  return tandem::twin::loadScenario(dir + "/" + name, tandem::twin::AssetResolver({dir}));
 }
 
 int seedCount() {

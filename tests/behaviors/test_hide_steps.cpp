@@ -12,10 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
-#include <unistd.h>
 
 namespace tandem::behaviors {
 namespace {
@@ -72,16 +69,9 @@ TEST(HideParams, AnUnknownParameterListsTheHideOnes) {
   expectBadParam("region_min_x", 0.1, "unknown parameter for task 'hide'; expected one of: approach_distance");
 }
 
-// hide_two.yaml without its expectations (their keys come with the issue-6
-// `test` branch; this checks the same things on the world itself).
 twin::Scenario hideTwo() {
-  std::ifstream in(tandem_test::sourcePath("scenarios/hide_two.yaml"));
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string all = text.str();
-  const std::string path = ::testing::TempDir() + "hide_two_run_" + std::to_string(::getpid()) + ".yaml";
-  std::ofstream(path) << all.substr(0, all.find("\nexpectations:")) << "\n";
-  return twin::loadScenario(path, twin::AssetResolver({tandem_test::sourcePath("scenarios")}));
+  return twin::loadScenario(tandem_test::sourcePath("scenarios/hide_two.yaml"),
+                            twin::AssetResolver({tandem_test::sourcePath("scenarios")}));
 }
 
 // Both objects end on the table hidden from alice's eye in a fresh render of

@@ -13,27 +13,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
-#include <unistd.h>
 
 namespace tp = tandem::planner;
 namespace tt = tandem::twin;
 
 namespace {
 
-/// hide_two.yaml without its expectations (only the scene and the steps are
-/// needed here), loaded with the assets of scenarios/.
+/// hide_two.yaml, loaded with the assets of scenarios/.
 tt::Scenario hideScenario() {
-  const std::string source = std::string(TANDEM_SOURCE_DIR) + "/scenarios/hide_two.yaml";
-  std::ifstream in(source);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string all = text.str();
-  const std::string path = ::testing::TempDir() + "hide_two_scene_" + std::to_string(::getpid()) + ".yaml";
-  std::ofstream(path) << all.substr(0, all.find("\nexpectations:")) << "\n";
-  return tt::loadScenario(path, tt::AssetResolver({std::string(TANDEM_SOURCE_DIR) + "/scenarios"}));
+  const std::string dir = std::string(TANDEM_SOURCE_DIR) + "/scenarios";
+  return tt::loadScenario(dir + "/hide_two.yaml", tt::AssetResolver({dir}));
 }
 
 class HideTest : public ::testing::Test {
