@@ -23,12 +23,17 @@ namespace {
 struct TaskStep {
   const char* scenario;  // under scenarios/
   std::size_t step;      // index into its sequence
+  const char* task{nullptr};  // plans this task on the step's object and agent instead (nullptr: the step's)
 };
 
-// Every planned task's scenario step: make_accessible (three objects) and place (two).
+// Every planned task's scenario step: make_accessible (three objects) and
+// place (two); show (the mug) and give (the bottle) to make_accessible_three's
+// seated person, in its cluttered scene (show_horse.yaml and give_bottle.yaml
+// carry expectation keys this bench's loader may not know yet).
 const TaskStep kSteps[] = {{"make_accessible_three.yaml", 0}, {"make_accessible_three.yaml", 1},
                            {"make_accessible_three.yaml", 2}, {"place_on_box.yaml", 0},
-                           {"place_on_box.yaml", 1}};
+                           {"place_on_box.yaml", 1},          {"make_accessible_three.yaml", 0, "show"},
+                           {"make_accessible_three.yaml", 1, "give"}};
 
 int seedCount() {
   const char* v = std::getenv("TANDEM_BENCH_PLAN_SEEDS");
@@ -43,7 +48,9 @@ void BM_TaskPlanTimes(benchmark::State& state) {
   tandem::twin::World world(s.scene);
   world.settle();
   tandem::planner::Planner planner(s.scene);
-  auto request = tandem::behaviors::makeTaskRequest(s, ts.step);
+  tandem::twin::Scenario scenario = s;
+  if (ts.task != nullptr) scenario.sequence.at(ts.step).task = ts.task;
+  auto request = tandem::behaviors::makeTaskRequest(scenario, ts.step);
   (void)planner.plan(request, world);  // computes and caches the object knowledge
   const int seeds = seedCount();
   std::vector<double> ms;
@@ -67,6 +74,6 @@ void BM_TaskPlanTimes(benchmark::State& state) {
   state.counters["success"] = static_cast<double>(found) / seeds;
   state.SetLabel(request.task + " " + request.object);
 }
-BENCHMARK(BM_TaskPlanTimes)->DenseRange(0, 4)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TaskPlanTimes)->DenseRange(0, 6)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace

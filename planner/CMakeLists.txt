@@ -21,6 +21,9 @@ tandem_add_module(planner
     src/human_maps.cpp
     src/make_accessible.cpp
     src/place.cpp
+    src/hold_in_space.cpp
+    src/show.cpp
+    src/give.cpp
     src/mesh_queries.cpp
     src/mightability_grid.cpp
     src/mightability_map.cpp

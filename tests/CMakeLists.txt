@@ -53,6 +53,8 @@ tandem_add_test_suite(tandem_planner_tests
   planner/test_panda_ik.cpp
   planner/test_pivot_path.cpp
   planner/test_place.cpp
+  planner/test_show.cpp
+  planner/test_give.cpp
   planner/test_pregrasp_sweep_agreement.cpp
   planner/test_pregrasp_posture.cpp
   planner/test_robot_model.cpp
@@ -86,6 +88,7 @@ tandem_add_test_suite(tandem_behaviors_tests
   behaviors/test_twin_first.cpp
   behaviors/test_pregrasp_steps.cpp
   behaviors/test_place_steps.cpp
+  behaviors/test_hold_steps.cpp
 )
 
 # --- end-to-end: the CLI on scenario files -----------------------------------
@@ -104,6 +107,19 @@ add_test(NAME scenario.place_on_box
                  --out ${CMAKE_CURRENT_BINARY_DIR}/scenario_place_on_box)
 set_tests_properties(scenario.place_on_box PROPERTIES TIMEOUT 300
                      ENVIRONMENT "TANDEM_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/knowledge_cache")
+
+# show and give (Figs. 7 and 8): the object ends held up in front of alice.
+# Their files check the expectation keys held, faces_eye and
+# min/max_grasp_offset, which the scenario loader learns from the `test`
+# branch of issue 6: DISABLED until that lands (then delete the DISABLED line).
+foreach(hold_case show_horse give_bottle give_bottle_centre)
+  add_test(NAME scenario.${hold_case}
+           COMMAND tandem run ${PROJECT_SOURCE_DIR}/scenarios/${hold_case}.yaml --no-images
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/scenario_${hold_case})
+  set_tests_properties(scenario.${hold_case} PROPERTIES TIMEOUT 300
+                       ENVIRONMENT "TANDEM_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/knowledge_cache")
+  set_tests_properties(scenario.${hold_case} PROPERTIES DISABLED TRUE)
+endforeach()
 
 # Pre-grasp rotation: the kettle pivoted on the table (its own step, then a
 # make_accessible), and inserted automatically before a make_accessible whose

@@ -75,14 +75,67 @@ const std::map<std::string, ParamField>& placeFields() {
   return fields;
 }
 
+/// The hold's parameters (show's; give's hold), on the ShowParams `hold` picks.
+std::map<std::string, ParamField> holdFields(planner::ShowParams& (*hold)(planner::TaskRequest&)) {
+  using R = planner::TaskRequest;
+  return {
+      {"use_visibility", {[hold](R& r, double v) { hold(r).use_visibility = v != 0.0; }, 0, 1}},
+      {"max_front_angle", {[hold](R& r, double v) { hold(r).max_front_angle = v; }, 0.0, M_PI}},
+      {"max_top_angle", {[hold](R& r, double v) { hold(r).max_top_angle = v; }, 0.0, M_PI}},
+      {"max_wrist_angle", {[hold](R& r, double v) { hold(r).max_wrist_angle = v; }, 0.0, M_PI}},
+      {"min_visible_fraction", {[hold](R& r, double v) { hold(r).min_visible_fraction = v; }, 0.0, 1.0}},
+      {"grid_step", {[hold](R& r, double v) { hold(r).grid_step = v; }, 0.01, 0.5}},
+      {"hold_distance", {[hold](R& r, double v) { hold(r).hold_distance = v; }, 0.1, 2.0}},
+      {"min_distance", {[hold](R& r, double v) { hold(r).min_distance = v; }, 0.1, 2.0}},
+      {"max_distance", {[hold](R& r, double v) { hold(r).max_distance = v; }, 0.1, 2.0}},
+      {"half_width", {[hold](R& r, double v) { hold(r).half_width = v; }, 0.0, 1.0}},
+      {"below_eye", {[hold](R& r, double v) { hold(r).below_eye = v; }, 0.0, 1.5}},
+      {"above_eye", {[hold](R& r, double v) { hold(r).above_eye = v; }, 0.0, 1.0}},
+      {"robot_reach", {[hold](R& r, double v) { hold(r).robot_reach = v; }, 0.1, 3.0}},
+      {"max_places", {[hold](R& r, double v) { hold(r).max_places = static_cast<std::size_t>(v); }, 1, 1e4}},
+      {"max_orientations", {[hold](R& r, double v) { hold(r).max_orientations = static_cast<std::size_t>(v); }, 1, 1e4}},
+      {"max_feasible", {[hold](R& r, double v) { hold(r).max_feasible = static_cast<std::size_t>(v); }, 1, 1e3}},
+      {"approach_distance", {[hold](R& r, double v) { hold(r).motion.approach_distance = v; }, 0.0, 0.5}},
+      {"lift_height", {[hold](R& r, double v) { hold(r).motion.lift_height = v; }, 0.0, 0.5}},
+      {"velocity_scale", {[hold](R& r, double v) { hold(r).motion.velocity_scale = v; }, 0.01, 1.0}},
+  };
+}
+
+const std::map<std::string, ParamField>& showFields() {
+  static const std::map<std::string, ParamField> fields =
+      holdFields([](planner::TaskRequest& r) -> planner::ShowParams& { return r.show; });
+  return fields;
+}
+
+const std::map<std::string, ParamField>& giveFields() {
+  using R = planner::TaskRequest;
+  static const std::map<std::string, ParamField> fields = [] {
+    auto f = holdFields([](R& r) -> planner::ShowParams& { return r.give.hold; });
+    f.emplace("use_simultaneous", ParamField{[](R& r, double v) { r.give.use_simultaneous = v != 0.0; }, 0, 1});
+    f.emplace("max_hand_approach_angle",
+              ParamField{[](R& r, double v) { r.give.max_hand_approach_angle = v; }, 0.0, M_PI});
+    return f;
+  }();
+  return fields;
+}
+
 /// Parameters counted in whole numbers (a fraction is a mistake, not rounded).
 bool wholeNumber(const std::string& name) {
-  return name == "cost_joint" || name == "max_triplets" || name == "max_grasps" || name == "relax_upright";
+  return name == "cost_joint" || name == "max_triplets" || name == "max_grasps" || name == "relax_upright" ||
+         name == "use_visibility" || name == "use_simultaneous" || name == "max_places" || name == "max_orientations" ||
+         name == "max_feasible";
+}
+
+/// Tasks whose whole-number parameters are checked (make_accessible's predate the check).
+bool checksWholeNumbers(const std::string& task) {
+  return task == "pregrasp_rotate" || task == "place" || task == "show" || task == "give";
 }
 
 const std::map<std::string, ParamField>& fieldsOf(const std::string& task) {
   if (task == "pregrasp_rotate") return pregraspRotateFields();
   if (task == "place") return placeFields();
+  if (task == "show") return showFields();
+  if (task == "give") return giveFields();
   return makeAccessibleFields();
 }
 
@@ -97,7 +150,7 @@ planner::TaskRequest makeTaskRequest(const twin::Scenario& scenario, const twin:
   r.support = step.support;
   r.seed = seed;
   const std::string where = where_step + ".params.";
-  // make_accessible, pregrasp_rotate and place have planners; other tasks take make_accessible's names for now.
+  // make_accessible, pregrasp_rotate, place, show and give have planners; other tasks take make_accessible's names for now.
   const auto& fields = fieldsOf(step.task);
   for (const auto& [name, param] : step.params) {
     auto it = fields.find(name);
@@ -112,11 +165,22 @@ planner::TaskRequest makeTaskRequest(const twin::Scenario& scenario, const twin:
                              "expected a value in [" + std::to_string(it->second.min) + ", " +
                                  std::to_string(it->second.max) + "], got " + std::to_string(param.value));
     }
-    if ((step.task == "pregrasp_rotate" || step.task == "place") && wholeNumber(name) && param.value != std::floor(param.value)) {
+    if (checksWholeNumbers(step.task) && wholeNumber(name) && param.value != std::floor(param.value)) {
       throw twin::InputError(scenario.source_path, param.line, where + name,
                              "expected a whole number, got " + std::to_string(param.value));
     }
     it->second.set(r, param.value);
+  }
+  if (step.task == "show" || step.task == "give") {
+    // The box of hold points must not be empty: max_distance above min_distance.
+    const auto l = step.params.find("min_distance"), h = step.params.find("max_distance");
+    const planner::ShowParams& hold = step.task == "show" ? r.show : r.give.hold;
+    if ((l != step.params.end() || h != step.params.end()) && !(hold.max_distance > hold.min_distance)) {
+      const auto& at = h != step.params.end() ? *h : *l;
+      throw twin::InputError(scenario.source_path, at.second.line, where + at.first,
+                             "expected max_distance (" + std::to_string(hold.max_distance) + ") above min_distance (" +
+                                 std::to_string(hold.min_distance) + ")");
+    }
   }
   if (step.task == "place") {
     // The region must not be empty: each max above its min.

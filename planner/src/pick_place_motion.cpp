@@ -257,6 +257,25 @@ std::optional<std::vector<Eigen::VectorXd>> planFreeArmPath(MotionContext& ctx, 
   return freeArmPath(ctx, from, to, X_W_object, salt, stage, failure);
 }
 
+CollisionAwareIkResult solveArmIk(MotionContext& ctx, const twin::Pose& X_W_tool, const Eigen::VectorXd& seed,
+                                  std::uint64_t salt) {
+  return solveFree(ctx, X_W_tool, seed, salt);
+}
+
+std::optional<std::vector<Eigen::VectorXd>> planHeldArmPath(MotionContext& ctx, const Eigen::VectorXd& from,
+                                                            const Eigen::VectorXd& to, const Eigen::VectorXd& q_attach,
+                                                            const twin::Pose& X_W_object_at_attach, double width,
+                                                            std::uint64_t salt, StageReport& stage,
+                                                            const std::string& failure) {
+  twin::World& world = ctx.checker.world();
+  WorldGuard guard(world);
+  world.detachObject();
+  world.setObjectPose(ctx.object, X_W_object_at_attach);
+  ctx.checker.setIgnored({});
+  holdObject(ctx, q_attach, width);
+  return freeSpacePath(ctx, from, to, salt, stage, failure);
+}
+
 twin::JointTrajectory timedTrajectory(const MotionContext& ctx, const std::vector<Eigen::VectorXd>& waypoints,
                                       double velocity_scale) {
   const std::vector<std::string>& names = ctx.checker.chain().jointNames();

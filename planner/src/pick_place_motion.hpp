@@ -5,6 +5,7 @@
 // retreat, and RRTConnect paths through free space between them. Private to
 // the planner.
 #include <tandem/planner/arm_checker.hpp>
+#include <tandem/planner/collision_aware_ik.hpp>
 #include <tandem/planner/gripper_grasps.hpp>
 #include <tandem/planner/numeric_ik.hpp>
 #include <tandem/planner/joint_path.hpp>
@@ -119,5 +120,22 @@ struct PlaceMotion {
 /// configuration is kept once).
 [[nodiscard]] std::vector<Eigen::VectorXd> joined(std::vector<Eigen::VectorXd> path,
                                                   const std::vector<Eigen::VectorXd>& next);
+
+/// Collision-aware IK at X_W_tool (world) with the checker's current state
+/// (held object, gripper, ignores, margin): numeric IK from `seed`, then
+/// seeded restarts, until a solution is collision-free; `salt` varies the
+/// seed stream. result.solutions == 0: no IK; solutions > 0 but unsolved:
+/// every solution collides.
+[[nodiscard]] CollisionAwareIkResult solveArmIk(MotionContext& ctx, const twin::Pose& X_W_tool,
+                                                const Eigen::VectorXd& seed, std::uint64_t salt);
+
+/// A free-space path (RRTConnect) from → to with the object held: it is
+/// attached to the tool with the arm at q_attach, the gripper at `width` and
+/// the object at X_W_object_at_attach. Counted and timed in `stage`
+/// (`failure` names a rejection); the world is left as found.
+[[nodiscard]] std::optional<std::vector<Eigen::VectorXd>> planHeldArmPath(
+    MotionContext& ctx, const Eigen::VectorXd& from, const Eigen::VectorXd& to, const Eigen::VectorXd& q_attach,
+    const twin::Pose& X_W_object_at_attach, double width, std::uint64_t salt, StageReport& stage,
+    const std::string& failure);
 
 }  // namespace tandem::planner::detail

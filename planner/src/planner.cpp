@@ -4,6 +4,7 @@
 #include "tasks.hpp"
 
 #include <tandem/planner/knowledge_cache.hpp>
+#include <tandem/planner/visibility_score.hpp>
 
 #include <stdexcept>
 
@@ -63,12 +64,21 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
   if (!object) throw std::invalid_argument("Planner: unknown object '" + request.object + "'");
   const twin::HumanSpec* human_spec = scene.findHuman(request.human);
 
-  if (request.task != "make_accessible" && request.task != "pregrasp_rotate" && request.task != "place") {
+  const bool hold = request.task == "show" || request.task == "give";
+  if (request.task != "make_accessible" && request.task != "pregrasp_rotate" && request.task != "place" && !hold) {
     PlanResult r;
-    r.reason = "task '" + request.task + "' has no planner yet; this build plans make_accessible, pregrasp_rotate and place";
+    r.reason = "task '" + request.task +
+               "' has no planner yet; this build plans make_accessible, pregrasp_rotate, place, show and give";
     return r;
   }
-  const bool needs_human = request.task == "make_accessible";
+  const bool needs_human = request.task == "make_accessible" || hold;
+  // show and give end with the object held up; every task starts with the gripper empty.
+  if (const std::optional<std::string> held = belief.heldObject()) {
+    PlanResult r;
+    r.reason = request.task + ": the gripper holds '" + *held +
+               "' (an earlier show or give step left it held up); every task plans from an empty gripper";
+    return r;
+  }
   if (needs_human && !human_spec) throw std::invalid_argument("Planner: unknown human '" + request.human + "'");
 
   std::unique_ptr<twin::World> scratch = belief.clone();
@@ -80,9 +90,11 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
   JointPathOptions path = options_.path;
   path.seed = request.seed;
   const bool place = request.task == "place";
-  const MotionParams& motion_params = needs_human ? request.make_accessible.motion
-                                      : place     ? request.place.motion
-                                                  : request.pregrasp_rotate.motion;
+  const MotionParams& motion_params = request.task == "show"   ? request.show.motion
+                                      : request.task == "give" ? request.give.hold.motion
+                                      : needs_human            ? request.make_accessible.motion
+                                      : place                  ? request.place.motion
+                                                               : request.pregrasp_rotate.motion;
   detail::MotionContext motion{checker, options_.ik, path, motion_params,
                                velocityLimits(*scene.robot.description, chain_),
                                chain_.fromJointPositions(belief.jointPositions(), MissingJoint::zero),
@@ -107,6 +119,17 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
   twin::HumanSpec human = *human_spec;
   human.pose = belief.humanPose(human.name);
   if (!kept_maps_) kept_maps_ = std::make_shared<detail::KeptMaps>();
+  if (hold) {
+    if (!scorer_) scorer_ = std::make_unique<VisibilityScorer>();
+    detail::HoldContext ctx{request,          *object,          human, knowledge(*object), motion,
+                            kept_maps_.get(), options_.search, scorer_.get()};
+    PlanResult result = request.task == "show" ? detail::planShow(ctx) : detail::planGive(ctx);
+    if (result.ok()) {
+      detail::setPayloadMargin(*model_, *object, result.plan->X_object_tool, result.plan->q_grasp, *result.plan);
+      detail::annotatePlan(*result.plan, *object, knowledge(*object), &human);
+    }
+    return result;
+  }
   detail::TaskContext ctx{request, *object, human, knowledge(*object), motion, kept_maps_.get()};
   PlanResult result = detail::planMakeAccessible(ctx);
   // The lifting capability of the chosen grasp, for the report and for the

@@ -5,6 +5,7 @@
 #include "pick_place_motion.hpp"
 
 #include <tandem/planner/mightability_map.hpp>
+#include <tandem/planner/visibility_score.hpp>
 
 #include <map>
 #include <string>
@@ -62,6 +63,26 @@ struct PregraspContext {
 };
 
 [[nodiscard]] PlanResult planPregraspRotate(PregraspContext& ctx);
+
+/// What show and give need: the human (pose as believed), the kept maps and
+/// the search mode; the task's params are request.show or request.give.
+struct HoldContext {
+  const TaskRequest& request;
+  const twin::ObjectSpec& object;
+  const twin::HumanSpec& human;
+  const ObjectKnowledge& knowledge;
+  MotionContext& motion;
+  KeptMaps* kept_maps{nullptr};  ///< null: every plan builds its map afresh
+  SearchMode search{SearchMode::hierarchy};
+  /// The render of the human's view (its EGL context is made once per
+  /// Planner); the scene is set for each candidate. Not null.
+  VisibilityScorer* scorer{nullptr};
+};
+
+/// show: the object held up in front of the human (hold_in_space.hpp).
+[[nodiscard]] PlanResult planShow(HoldContext& ctx);
+/// give: show's hold, reachable by the human, with room for the human's hand.
+[[nodiscard]] PlanResult planGive(HoldContext& ctx);
 
 /// The payload margin (kg) and its limiting joint at q with `object` held at
 /// X_object_tool (Chang & Pollard §IV-B), into plan.payload_margin_kg and

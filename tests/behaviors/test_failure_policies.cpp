@@ -71,8 +71,9 @@ TEST(FailurePolicies, RetryGivesUpAfterNMoreAttempts) {
 
 TEST(FailurePolicies, FallbackRunsWhenTheStepFails) {
   tt::Scenario s = demoFirstStep();
-  // give has no planner in this build, so it always fails: the fallback must run.
+  // A give with no hold point within the robot's reach always fails: the fallback must run.
   s.sequence[0].task = "give";
+  s.sequence[0].params["robot_reach"] = {0.1, 0};
   s.sequence[0].on_failure = tt::FailurePolicy::fallback;
   tt::StepSpec fallback;
   fallback.task = "make_accessible";
@@ -98,12 +99,15 @@ TEST(FailurePolicies, FallbackRunsWhenTheStepFails) {
 
 TEST(FailurePolicies, FailedFallbacksAbortTheRun) {
   tt::Scenario s = demoFirstStep();
+  // give and show with no hold point within the robot's reach always fail.
   s.sequence[0].task = "give";
+  s.sequence[0].params["robot_reach"] = {0.1, 0};
   s.sequence[0].on_failure = tt::FailurePolicy::fallback;
   tt::StepSpec show;
   show.task = "show";
   show.object = "mug";
   show.agent = "alice";
+  show.params["robot_reach"] = {0.1, 0};
   s.sequence[0].fallback = {show, show};
   tandem_test::ForwardingDriver driver(s.scene);
   tb::Sequencer seq(s, driver);

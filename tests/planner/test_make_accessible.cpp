@@ -124,10 +124,10 @@ TEST_F(MakeAccessibleTest, AHumanOutOfReachIsExplainedNotThrown) {
 
 TEST_F(MakeAccessibleTest, TasksWithoutAPlannerFailWithAReason) {
   tp::TaskRequest r = request("mug");
-  r.task = "show";
+  r.task = "juggle";  // every task the scenario loader accepts has a planner once hide lands
   const tp::PlanResult result = planner_->plan(r, *world_);
   EXPECT_FALSE(result.ok());
-  EXPECT_NE(result.reason.find("show"), std::string::npos);
+  EXPECT_NE(result.reason.find("task 'juggle' has no planner yet"), std::string::npos) << result.reason;
 }
 
 TEST_F(MakeAccessibleTest, UnknownObjectIsMisuse) {

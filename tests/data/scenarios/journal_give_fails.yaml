@@ -1,7 +1,7 @@
 # Two steps for the journal CLI test (tests/cli/check_journal.cmake): step 1
-# makes the mug accessible; step 2 asks for `give`, which has no planner in
-# this build, so it always fails and the run stops there. Assets resolve
-# through --asset-path scenarios/.
+# makes the mug accessible; step 2 asks for `give` with no hold point within
+# the robot's reach (robot_reach 0.1 m), so it always fails and the run stops
+# there. Assets resolve through --asset-path scenarios/.
 name: journal_give_fails
 seed: 7
 robot:
@@ -43,4 +43,4 @@ objects:
     pose: {xyz: [0.42, 0.30, 0.741]}
 sequence:
   - {task: make_accessible, object: mug, agent: alice}
-  - {task: give, object: bottle, agent: alice}
+  - {task: give, object: bottle, agent: alice, params: {robot_reach: 0.1}}

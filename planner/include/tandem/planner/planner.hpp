@@ -20,6 +20,8 @@
 
 namespace tandem::planner {
 
+class VisibilityScorer;
+
 namespace detail {
 struct KeptMaps;
 }  // namespace detail
@@ -47,7 +49,7 @@ struct PlannerOptions {
 };
 
 struct TaskRequest {
-  std::string task;     ///< "make_accessible", "pregrasp_rotate" or "place" (other tasks come with later issues)
+  std::string task;     ///< "make_accessible", "pregrasp_rotate", "place", "show" or "give" (other tasks come with later issues)
   std::string object;
   std::string human;
   std::string support;  ///< place: the target support
@@ -55,6 +57,8 @@ struct TaskRequest {
   MakeAccessibleParams make_accessible;
   PregraspRotateParams pregrasp_rotate;
   PlaceParams place;
+  ShowParams show;  ///< show: the hold in space
+  GiveParams give;  ///< give: show's hold plus the hand-over
 };
 
 class Planner {
@@ -90,6 +94,9 @@ class Planner {
   /// MightabilityMap::update() when only objects or the robot moved, so a
   /// plan equals one with a freshly built map (copies of a Planner share them).
   std::shared_ptr<detail::KeptMaps> kept_maps_;
+  /// show and give: the render of the human's view, made on their first plan
+  /// (an EGL context) and kept, since making one costs far more than a render.
+  std::unique_ptr<VisibilityScorer> scorer_;
 };
 
 }  // namespace tandem::planner

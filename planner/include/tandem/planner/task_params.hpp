@@ -93,6 +93,59 @@ struct PregraspRotateParams {
   MotionParams motion;               ///< approach distance, speeds, clearances
 };
 
+
+/// show (Pandey et al. 2012, §IV "Show an object", §V Fig. 7): hold the
+/// object up in space in front of the human, not placed: its front towards
+/// the eye and its top up within Φ = θ = 60°, the robot's wrist within ±75°
+/// (§IV), the object visible with the arm drawn (visible fraction in the
+/// show band, 0.9–1.1, issue 5), the best of max_feasible by visibility
+/// score (§IV: "ranking the orientations based on their visibility scores").
+/// The hold points are a grid in a box in the human's eye frame (the paper
+/// takes them from the Mightability see map; the box keeps them where a
+/// person looks at a shown object, eye to chest height) whose points the
+/// human sees at the level and the robot may reach.
+struct ShowParams {
+  /// false: no visibility render (Fig. 7(d)-(e): the plan may then hide the
+  /// object behind the arm); the chosen plan is still scored for the report.
+  bool use_visibility{true};
+  double max_front_angle{60.0 * M_PI / 180.0};  ///< rad: Φ of the object (§IV)
+  double max_top_angle{60.0 * M_PI / 180.0};    ///< rad: θ of the object (§IV)
+  double max_wrist_angle{75.0 * M_PI / 180.0};  ///< rad: Φ and θ of the wrist (§IV, ±75°)
+  double min_visible_fraction{0.9};             ///< the show band's lower end (issue 5)
+  double grid_step{0.05};       ///< m: spacing of the hold points
+  /// m: the preferred eye-to-object distance; points are ranked by their angle
+  /// off the eye's optical axis (rad) plus their distance from this (m, 1 m ~ 1 rad).
+  double hold_distance{0.55};
+  double min_distance{0.35};    ///< m: hold points at least this far in front of the eye (eye x)
+  double max_distance{0.80};    ///< m: and at most this far
+  double half_width{0.30};      ///< m: to either side of the eye (eye y)
+  double below_eye{0.45};       ///< m: down to this far below the eye (about chest height)
+  double above_eye{0.05};       ///< m: up to this far above it
+  /// m: hold points farther than this from the arm's base link are out of the
+  /// robot's reach (Franka Emika Panda datasheet: 855 mm maximum reach).
+  double robot_reach{0.855};
+  std::size_t max_places{10};   ///< hold points tried per effort level, best ranked first
+  /// Orientations in space tried per hold point, the best aligned (Φ + θ
+  /// least) first; bounds the search when nothing is feasible.
+  std::size_t max_orientations{10};
+  std::size_t max_feasible{5};  ///< feasible candidates ranked by visibility score (best of K)
+  MotionParams motion;
+};
+
+/// give (Pandey et al. 2012, §IV "Give an object", §V Fig. 8): show's hold,
+/// plus the human reaches the object with the least effort (the levels are
+/// the reach levels, a point's effort the larger of its see and reach
+/// efforts) and a simultaneous compatible grasp (§III-D): the robot's grasp
+/// leaves room for a human hand grasp that comes from the person's side.
+struct GiveParams {
+  ShowParams hold;
+  /// false: any grasp (Fig. 8(d): the most stable, near the centre); true:
+  /// only grasps with a compatible human hand grasp, the most room first (Fig. 8(e)).
+  bool use_simultaneous{true};
+  /// rad: the human hand's approach within this of the direction from the
+  /// person's nearest shoulder to the object (90°: from the person's side).
+  double max_hand_approach_angle{90.0 * M_PI / 180.0};
+};
 }  // namespace tandem::planner
 
 namespace tandem::planner {

@@ -1,0 +1,104 @@
+// show and give as sequence steps: their parameters, the run on the twin
+// (the object ends held up, not placed), and a later step that would need
+// the held object failing with a reason.
+#include <tandem/behaviors/sequencer.hpp>
+#include <tandem/behaviors/task_config.hpp>
+#include <tandem/hw/twin_driver.hpp>
+#include <tandem/twin/input_error.hpp>
+#include <tandem_test/hold_fixtures.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace tandem::behaviors {
+namespace {
+
+TEST(HoldParams, MapOntoTheShowAndGiveRequests) {
+  twin::Scenario s = tandem_test::scenarioWithoutExpectations("show_horse.yaml");
+  s.sequence[0].params["use_visibility"] = {0.0, 40};
+  s.sequence[0].params["max_front_angle"] = {0.5, 41};
+  s.sequence[0].params["grid_step"] = {0.08, 42};
+  s.sequence[0].params["max_feasible"] = {3.0, 43};
+  const planner::TaskRequest r = makeTaskRequest(s, 0);
+  EXPECT_EQ(r.task, "show");
+  EXPECT_EQ(r.human, "alice");
+  EXPECT_FALSE(r.show.use_visibility);
+  EXPECT_NEAR(r.show.max_front_angle, 0.5, 1e-12);
+  EXPECT_NEAR(r.show.max_top_angle, 60.0 * M_PI / 180.0, 1e-12);  // the paper's default stays
+  EXPECT_NEAR(r.show.grid_step, 0.08, 1e-12);
+  EXPECT_EQ(r.show.max_feasible, 3u);
+
+  twin::Scenario g = tandem_test::scenarioWithoutExpectations("give_bottle.yaml");
+  g.sequence[0].params["use_simultaneous"] = {0.0, 44};
+  g.sequence[0].params["hold_distance"] = {0.5, 45};
+  const planner::TaskRequest rg = makeTaskRequest(g, 0);
+  EXPECT_EQ(rg.task, "give");
+  EXPECT_FALSE(rg.give.use_simultaneous);
+  EXPECT_NEAR(rg.give.hold.hold_distance, 0.5, 1e-12);
+  EXPECT_NEAR(rg.show.hold_distance, planner::ShowParams{}.hold_distance, 1e-12);  // show's own untouched
+}
+
+void expectBadParam(const std::string& scenario, const std::string& name, double value, const std::string& fragment) {
+  twin::Scenario s = tandem_test::scenarioWithoutExpectations(scenario);
+  s.sequence[0].params[name] = {value, 33};
+  try {
+    (void)makeTaskRequest(s, 0);
+    FAIL() << "expected an InputError for " << name;
+  } catch (const twin::InputError& e) {
+    EXPECT_EQ(e.key(), "sequence[0].params." + name);
+    EXPECT_EQ(e.line(), 33);
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
+TEST(HoldParams, FractionalSwitchesAreRejected) {
+  expectBadParam("show_horse.yaml", "use_visibility", 0.5, "expected a whole number");
+  expectBadParam("give_bottle.yaml", "use_simultaneous", 0.5, "expected a whole number");
+  expectBadParam("show_horse.yaml", "max_places", 2.5, "expected a whole number");
+}
+
+TEST(HoldParams, OutOfRangeAnglesAreRejected) {
+  expectBadParam("show_horse.yaml", "max_top_angle", 4.0, "expected a value in [0.000000, 3.141593], got 4.000000");
+}
+
+TEST(HoldParams, AnEmptyBoxOfHoldPointsNamesTheKey) {
+  expectBadParam("show_horse.yaml", "max_distance", 0.30,
+                 "expected max_distance (0.300000) above min_distance (0.350000)");
+}
+
+TEST(HoldParams, GiveOnlyNameIsUnknownToShow) {
+  expectBadParam("show_horse.yaml", "use_simultaneous", 1, "unknown parameter for task 'show'; expected one of: ");
+}
+
+TEST(HoldRun, TheShownHorseStaysHeldAndALaterStepNeedingItFailsWithAReason) {
+  twin::Scenario s = tandem_test::scenarioWithoutExpectations("show_horse.yaml");
+  twin::StepSpec again;
+  again.task = "make_accessible";
+  again.object = "toy_horse";
+  again.agent = "alice";
+  s.sequence.push_back(again);
+  hw::TwinDriver driver(s.scene);
+  Sequencer seq(s, driver);
+  const RunReport report = seq.run();
+  ASSERT_EQ(report.steps.size(), 2u);
+  const StepReport& shown = report.steps[0];
+  ASSERT_EQ(shown.status, StepStatus::succeeded) << shown.reason;
+  ASSERT_TRUE(shown.plan.has_value());
+  EXPECT_TRUE(shown.plan->support.empty());
+  // Held, where the plan holds it (the twin's own world, physics on).
+  const twin::World& sim = driver.simulatedWorld();
+  EXPECT_EQ(sim.heldObject(), std::optional<std::string>("toy_horse"));
+  EXPECT_LT((sim.objectPose("toy_horse").translation() - shown.plan->X_W_place.translation()).norm(), 0.01);
+  ASSERT_TRUE(shown.settle_motion.has_value());
+  EXPECT_LT(*shown.settle_motion, 0.01);
+  const StepReport& later = report.steps[1];
+  EXPECT_EQ(later.status, StepStatus::failed);
+  EXPECT_NE(later.reason.find("the gripper holds 'toy_horse' (an earlier show or give step left it held up)"),
+            std::string::npos)
+      << later.reason;
+  EXPECT_FALSE(report.success);
+}
+
+}  // namespace
+}  // namespace tandem::behaviors
