@@ -54,6 +54,8 @@ tandem_add_test_suite(tandem_planner_tests
   planner/test_pivot_path.cpp
   planner/test_place.cpp
   planner/test_hide.cpp
+  planner/test_show.cpp
+  planner/test_give.cpp
   planner/test_pregrasp_sweep_agreement.cpp
   planner/test_pregrasp_posture.cpp
   planner/test_robot_model.cpp
@@ -89,6 +91,7 @@ tandem_add_test_suite(tandem_behaviors_tests
   behaviors/test_place_steps.cpp
   behaviors/test_expectations_view.cpp
   behaviors/test_hide_steps.cpp
+  behaviors/test_hold_steps.cpp
 )
 
 # --- end-to-end: the CLI on scenario files -----------------------------------

@@ -77,9 +77,6 @@ std::string fraction(double f) {
 }
 
 /// No EGL context for the visibility render: the plan fails with the reason.
-struct EyeRendererUnavailable : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 class HideSearch {
  public:
@@ -315,21 +312,13 @@ class HideSearch {
     return renders_.at(k);
   }
 
+  // The Planner's eye renderer, on this plan's scene from the first render on.
   VisibilityScorer& scorer() {
-    if (scorer_ == nullptr) {
-      std::unique_ptr<VisibilityScorer>& kept = ctx_.kept_maps != nullptr ? ctx_.kept_maps->eye_scorer : own_scorer_;
-      if (kept == nullptr) {
-        try {
-          kept = std::make_unique<VisibilityScorer>(scene_);
-        } catch (const std::runtime_error& e) {
-          throw EyeRendererUnavailable(std::string("cannot render the human's view: ") + e.what());
-        }
-      } else {
-        kept->setScene(scene_);
-      }
-      scorer_ = kept.get();
+    if (!scene_set_) {
+      ctx_.scorer->setScene(scene_);
+      scene_set_ = true;
     }
-    return *scorer_;
+    return *ctx_.scorer;
   }
 
   /// The map's verdict on c's place for c's orientation: unseen at the task's effort.
@@ -354,8 +343,7 @@ class HideSearch {
   std::vector<std::vector<std::uint8_t>> see_;  // [placement][place]
   std::vector<std::vector<int>> order_;         // [placement]: places in search order
   std::map<std::pair<int, int>, Rejection> poses_;
-  std::unique_ptr<VisibilityScorer> own_scorer_;  // without kept maps
-  VisibilityScorer* scorer_{nullptr};
+  bool scene_set_{false};
   std::map<std::pair<int, int>, VisibilityScore> renders_;
   PickPlaceChecks checks_;
 };
@@ -372,14 +360,7 @@ PlanResult planHideTask(HideContext& ctx) {
   const MightabilityMap& map = humanMap(ctx.kept_maps, ctx.human.name, ctx.object.name, world, map_options, fresh_map);
   HideSearch search(ctx, map);
   const Task<HideCandidate> task = search.task();
-  std::optional<SearchResult<HideCandidate>> searched;
-  try {
-    searched = runSearch(task, SearchOptions<HideCandidate>{}, ctx.search);
-  } catch (const EyeRendererUnavailable& e) {
-    result.reason = std::string("hide: ") + e.what();
-    return result;
-  }
-  const SearchResult<HideCandidate>& found = *searched;
+  const SearchResult<HideCandidate> found = runSearch(task, SearchOptions<HideCandidate>{}, ctx.search);
   copyReport(found, result);
   if (!found.found()) return result;
   result.plan = search.plan(*found.answer);

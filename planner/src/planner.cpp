@@ -4,6 +4,7 @@
 #include "tasks.hpp"
 
 #include <tandem/planner/knowledge_cache.hpp>
+#include <tandem/planner/visibility_score.hpp>
 
 #include <stdexcept>
 
@@ -63,15 +64,23 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
   if (!object) throw std::invalid_argument("Planner: unknown object '" + request.object + "'");
   const twin::HumanSpec* human_spec = scene.findHuman(request.human);
 
-  if (request.task != "make_accessible" && request.task != "pregrasp_rotate" && request.task != "place" &&
-      request.task != "hide") {
+  const bool hold = request.task == "show" || request.task == "give";
+  const bool hide = request.task == "hide";
+  if (request.task != "make_accessible" && request.task != "pregrasp_rotate" && request.task != "place" && !hold &&
+      !hide) {
     PlanResult r;
     r.reason = "task '" + request.task +
-               "' has no planner yet; this build plans make_accessible, pregrasp_rotate, place and hide";
+               "' has no planner; this build plans make_accessible, pregrasp_rotate, place, show, give and hide";
     return r;
   }
-  const bool hide = request.task == "hide";
-  const bool needs_human = request.task == "make_accessible" || hide;
+  const bool needs_human = request.task == "make_accessible" || hold || hide;
+  // show and give end with the object held up; every task starts with the gripper empty.
+  if (const std::optional<std::string> held = belief.heldObject()) {
+    PlanResult r;
+    r.reason = request.task + ": the gripper holds '" + *held +
+               "' (an earlier show or give step left it held up); every task plans from an empty gripper";
+    return r;
+  }
   if (needs_human && !human_spec) throw std::invalid_argument("Planner: unknown human '" + request.human + "'");
 
   std::unique_ptr<twin::World> scratch = belief.clone();
@@ -83,10 +92,12 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
   JointPathOptions path = options_.path;
   path.seed = request.seed;
   const bool place = request.task == "place";
-  const MotionParams& motion_params = hide        ? request.hide.motion
-                                      : needs_human ? request.make_accessible.motion
-                                      : place       ? request.place.motion
-                                                    : request.pregrasp_rotate.motion;
+  const MotionParams& motion_params = request.task == "show"   ? request.show.motion
+                                      : request.task == "give" ? request.give.hold.motion
+                                      : hide                   ? request.hide.motion
+                                      : place                  ? request.place.motion
+                                      : needs_human            ? request.make_accessible.motion
+                                                               : request.pregrasp_rotate.motion;
   detail::MotionContext motion{checker, options_.ik, path, motion_params,
                                velocityLimits(*scene.robot.description, chain_),
                                chain_.fromJointPositions(belief.jointPositions(), MissingJoint::zero),
@@ -111,9 +122,27 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
   twin::HumanSpec human = *human_spec;
   human.pose = belief.humanPose(human.name);
   if (!kept_maps_) kept_maps_ = std::make_shared<detail::KeptMaps>();
-  if (hide) {
-    detail::HideContext ctx{request, *object, human, knowledge(*object), motion, kept_maps_.get(), options_.search};
-    PlanResult result = detail::planHideTask(ctx);
+  if (hold || hide) {
+    // One eye renderer per Planner: making its EGL context costs about a second.
+    if (!scorer_) {
+      try {
+        scorer_ = std::make_unique<VisibilityScorer>();
+      } catch (const std::runtime_error& e) {
+        PlanResult r;
+        r.reason = request.task + ": cannot render the human's view: " + e.what();
+        return r;
+      }
+    }
+    PlanResult result;
+    if (hide) {
+      detail::HideContext ctx{request, *object, human, knowledge(*object), motion, kept_maps_.get(), options_.search,
+                              scorer_.get()};
+      result = detail::planHideTask(ctx);
+    } else {
+      detail::HoldContext ctx{request,          *object,          human, knowledge(*object), motion,
+                              kept_maps_.get(), options_.search, scorer_.get()};
+      result = request.task == "show" ? detail::planShow(ctx) : detail::planGive(ctx);
+    }
     if (result.ok()) {
       detail::setPayloadMargin(*model_, *object, result.plan->X_object_tool, result.plan->q_grasp, *result.plan);
       detail::annotatePlan(*result.plan, *object, knowledge(*object), &human);

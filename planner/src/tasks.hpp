@@ -22,9 +22,6 @@ struct KeptMaps {
     std::string statics;  ///< staticsSignature() of the scene it was built in
   };
   std::map<std::pair<std::string, std::string>, Entry> entries;
-  /// The eye renderer hide scores its placements with, kept because making
-  /// its EGL context costs about a second; each plan sets its scene afresh.
-  std::unique_ptr<VisibilityScorer> eye_scorer;
 };
 
 struct TaskContext {
@@ -63,6 +60,9 @@ struct HideContext {
   MotionContext& motion;
   KeptMaps* kept_maps{nullptr};
   SearchMode search{SearchMode::hierarchy};
+  /// The Planner's render of the human's view (its EGL context is made once
+  /// per Planner); the plan sets its scene. Not null.
+  VisibilityScorer* scorer{nullptr};
 };
 
 /// hide: the object on a support top where request.hide.effort does not let
@@ -85,6 +85,26 @@ struct PregraspContext {
 };
 
 [[nodiscard]] PlanResult planPregraspRotate(PregraspContext& ctx);
+
+/// What show and give need: the human (pose as believed), the kept maps and
+/// the search mode; the task's params are request.show or request.give.
+struct HoldContext {
+  const TaskRequest& request;
+  const twin::ObjectSpec& object;
+  const twin::HumanSpec& human;
+  const ObjectKnowledge& knowledge;
+  MotionContext& motion;
+  KeptMaps* kept_maps{nullptr};  ///< null: every plan builds its map afresh
+  SearchMode search{SearchMode::hierarchy};
+  /// The render of the human's view (its EGL context is made once per
+  /// Planner); the scene is set for each candidate. Not null.
+  VisibilityScorer* scorer{nullptr};
+};
+
+/// show: the object held up in front of the human (hold_in_space.hpp).
+[[nodiscard]] PlanResult planShow(HoldContext& ctx);
+/// give: show's hold, reachable by the human, with room for the human's hand.
+[[nodiscard]] PlanResult planGive(HoldContext& ctx);
 
 /// The payload margin (kg) and its limiting joint at q with `object` held at
 /// X_object_tool (Chang & Pollard §IV-B), into plan.payload_margin_kg and
