@@ -4,6 +4,7 @@ add_executable(tandem_bench
   bench_dynamics.cpp
   bench_grpc.cpp
   bench_hand_grasps.cpp
+  bench_hierarchy_real.cpp
   bench_ik.cpp
   bench_knowledge_cache.cpp
   bench_mightability.cpp

@@ -42,11 +42,13 @@ tandem_add_test_suite(tandem_planner_tests
   planner/test_dynamics.cpp
   planner/test_gripper_grasps.cpp
   planner/test_handle_grasps.cpp
+  planner/test_hierarchy_vs_flat.cpp
   planner/test_human_hand_grasps.cpp
   planner/test_joint_path.cpp
   planner/test_kinematic_chain.cpp
   planner/test_knowledge_cache.cpp
   planner/test_make_accessible.cpp
+  planner/test_make_accessible_fig9.cpp
   planner/test_mightability.cpp
   planner/test_motion.cpp
   planner/test_numeric_ik.cpp
@@ -91,11 +93,34 @@ tandem_add_test_suite(tandem_behaviors_tests
 # --- end-to-end: the CLI on scenario files -----------------------------------
 # Scenario regressions: the run must exit 0, i.e. every step succeeds and every
 # expectation in the file holds.
+# Each object also ends upright: top within 10° of world up (MIN_TOP_Z = cos 10°).
 add_test(NAME scenario.make_accessible_three
-         COMMAND tandem run ${PROJECT_SOURCE_DIR}/scenarios/make_accessible_three.yaml
-                 --out ${CMAKE_CURRENT_BINARY_DIR}/scenario_make_accessible_three)
+         COMMAND ${CMAKE_COMMAND} -DTANDEM=$<TARGET_FILE:tandem> -DIMAGES=1
+                 -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/make_accessible_three.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scenario_make_accessible_three
+                 "-DOBJECTS=mug;bottle;small_box" -DMIN_TOP_Z=0.98481
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_top_tilt.cmake)
 set_tests_properties(scenario.make_accessible_three PROPERTIES TIMEOUT 300)
 set_tests_properties(scenario.make_accessible_three PROPERTIES
+                     ENVIRONMENT "TANDEM_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/knowledge_cache")
+
+# make_accessible, Pandey et al. 2012 Fig. 9(a)-(b): the least-effort place is
+# the top of the box, not the table.
+add_test(NAME scenario.make_accessible_box_top
+         COMMAND tandem run ${PROJECT_SOURCE_DIR}/scenarios/make_accessible_box_top.yaml --no-images
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/scenario_make_accessible_box_top)
+set_tests_properties(scenario.make_accessible_box_top PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "TANDEM_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/knowledge_cache")
+# Fig. 9(c)-(d): the toy horse, lying on its side, ends standing upright; the
+# run's expectations hold and its top is within 10° of world up in the twin
+# after the run (MIN_TOP_Z = cos 10°).
+add_test(NAME scenario.make_accessible_horse_upright
+         COMMAND ${CMAKE_COMMAND} -DTANDEM=$<TARGET_FILE:tandem>
+                 -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/make_accessible_horse_upright.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scenario_make_accessible_horse_upright
+                 -DOBJECTS=toy_horse -DMIN_TOP_Z=0.98481
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_top_tilt.cmake)
+set_tests_properties(scenario.make_accessible_horse_upright PROPERTIES TIMEOUT 300
                      ENVIRONMENT "TANDEM_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/knowledge_cache")
 
 # place: the mug onto the box, the small box onto a region of the table.
@@ -396,8 +421,10 @@ set_tests_properties(install.consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 if(TANDEM_BUILD_BENCH)
   add_test(NAME bench.smoke COMMAND tandem_bench --benchmark_min_time=0.01)
   set_tests_properties(bench.smoke PROPERTIES TIMEOUT 600)
-  # The IK benches' 10k-pose comparison uses 500 poses and the task plan times 3 seeds in the smoke run.
-  set_tests_properties(bench.smoke PROPERTIES ENVIRONMENT "TANDEM_BENCH_IK_POSES=500;TANDEM_BENCH_PLAN_SEEDS=3")
+  # The IK benches' 10k-pose comparison uses 500 poses, the task plan times 3 seeds and the
+  # hierarchy-vs-flat comparison on real tasks 1 seed in the smoke run.
+  set_tests_properties(bench.smoke PROPERTIES ENVIRONMENT
+                       "TANDEM_BENCH_IK_POSES=500;TANDEM_BENCH_PLAN_SEEDS=3;TANDEM_BENCH_FLAT_SEEDS=1")
 endif()
 
 # tandem mightability: counts per effort level, the picture, and bad input.

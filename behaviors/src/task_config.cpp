@@ -25,6 +25,7 @@ const std::map<std::string, ParamField>& makeAccessibleFields() {
       {"yaw_step", {[](R& r, double v) { r.make_accessible.yaw_step = v; }, 0.01, 2 * M_PI}},
       {"drop_height", {[](R& r, double v) { r.make_accessible.drop_height = v; }, 0.0, 0.05}},
       {"max_triplets", {[](R& r, double v) { r.make_accessible.max_triplets = static_cast<std::size_t>(v); }, 1, 1e5}},
+      {"max_settle_motion", {[](R& r, double v) { r.make_accessible.max_settle_motion = v; }, 0.0, 0.5}},
       {"approach_distance", {[](R& r, double v) { r.make_accessible.motion.approach_distance = v; }, 0.0, 0.5}},
       {"lift_height", {[](R& r, double v) { r.make_accessible.motion.lift_height = v; }, 0.0, 0.5}},
       {"velocity_scale", {[](R& r, double v) { r.make_accessible.motion.velocity_scale = v; }, 0.01, 1.0}},

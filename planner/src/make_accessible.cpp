@@ -1,291 +1,497 @@
 // make_accessible (Pandey et al. 2012, §IV and Fig. 6): place the object on a
 // support where the human can see it and reach it with the least effort,
-// its top kept upright. The outer loop is over the human's effort level,
-// least first (DESIGN.md "Constraint hierarchy"): places PL come from the
-// human's Mightability map (a place is kept at effort e when the human sees
-// AND reaches its centre-of-mass cell at e or less). Within a level, cheap set
-// filters run first (orientations PO, places PL, then their pairs), then the
-// grasps GL with IK at the pick, then IK and collision at the placement, and
-// the paths last. Stage reports add up over the levels tried.
+// its top kept upright. Searched with the constraint hierarchy
+// (constraint_hierarchy.hpp): the levels are the human's reach effort levels,
+// least first ("arm" to "displacement"), and a place belongs to level e when
+// max(least see effort, least reach effort) of its centre-of-mass cell in the
+// human's Mightability map is e. Cheap stages first: the grid over every
+// support top, the places PL the map keeps at the level, the orientations PO,
+// the upright test, the placement poses (footprint and clearance, at most
+// max_triplets per level); then the grasps GL with IK at the pick, IK and the
+// carry path at the placement, the physics settle, and the other paths last
+// (expensive, Fig. 6 block 7). Places run
+// outermost (nearest the human's shoulder first), so the first feasible plan
+// is the least-effort, least-stretch one.
 #include "human_maps.hpp"
 #include "support_places.hpp"
+#include "task_search.hpp"
 #include "tasks.hpp"
 
 #include <tandem/planner/mightability_map.hpp>
 #include <tandem/planner/stable_placements.hpp>
 #include <tandem/twin/human_body.hpp>
+#include <tandem/twin/world.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
+#include <optional>
+#include <set>
 #include <sstream>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 namespace tandem::planner::detail {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+/// A candidate: indices into the places, orientations and grasps (-1 = not chosen yet).
+struct AccessCandidate {
+  int place{-1};
+  int orientation{-1};
+  int grasp{-1};
+};
 
 struct Orientation {
   const StablePlacement* placement;
-  double yaw;
-  double upright_error;
+  double yaw;            // rad about the vertical
+  double upright_error;  // rad
 };
 
+/// A grid point on a support top and what the human's map says of it.
 struct Place {
   const twin::SupportTop* top;
   Eigen::Vector3d point;  // on the top plane, world
   double reach;           // m, nearest shoulder to the point raised by the COM height
-  EffortLevel effort;     // least level at which the human sees and reaches the COM
-  EffortLevel see;        // least level at which the human sees it
-  EffortLevel reach_level;  // least level at which the human reaches it
-};
-
-struct Triplet {
-  twin::Pose X_W_object;
-  const Place* place;
-  const Orientation* orientation;
-  double reach;  // m, nearest shoulder to the COM
+  Rejection excluded;     // at every level: near the edge, out of reach or hidden
+  EffortLevel effort{EffortLevel::displacement};  // max(see, reach): the level it belongs to
+  EffortLevel see{EffortLevel::displacement};     // least level at which the human sees the COM
+  EffortLevel reach_level{EffortLevel::displacement};  // least level at which the human reaches it
 };
 
 double nearestShoulder(const twin::HumanFrames& f, const Eigen::Vector3d& p) {
   return std::min((f.shoulders[0] - p).norm(), (f.shoulders[1] - p).norm());
 }
 
-std::string describeFailure(const StageReport& s) {
+std::string degrees(double rad) {
   std::ostringstream out;
-  out << "stage '" << s.name << "' left no candidate (" << s.in << " in)";
-  if (!s.rejections.empty()) {
-    std::vector<std::pair<std::size_t, std::string>> top;
-    for (const auto& [why, n] : s.rejections) top.emplace_back(n, why);
-    std::sort(top.rbegin(), top.rend());
-    out << ": ";
-    for (std::size_t k = 0; k < top.size() && k < 3; ++k) {
-      out << (k ? ", " : "") << top[k].second << " ×" << top[k].first;
-    }
-  }
+  out << std::lround(rad * 180.0 / M_PI) << "°";
   return out.str();
 }
+
+std::string centimetres(double m) {
+  std::ostringstream out;
+  out << m * 100.0 << " cm";
+  return out.str();
+}
+
+Stage<AccessCandidate> stage(const std::string& name, StageKind kind) {
+  Stage<AccessCandidate> s;
+  s.name = name;
+  s.kind = kind;
+  return s;
+}
+
+/// The search state the stages share: the fixed candidate sets and the
+/// memoized results of the checks (each computed once per key, so the stages
+/// stay functions of their arguments, as the Stage contract asks).
+class AccessSearch {
+ public:
+  explicit AccessSearch(TaskContext& ctx)
+      : ctx_(ctx), P_(ctx.request.make_accessible), world_(ctx.motion.checker.world()),
+        human_(twin::humanFrames(ctx.human)), levels_(levelsOf(Ability::reach)),
+        X_start_(world_.objectPose(ctx.object.name)), robot_bodies_(world_.robotBodyNames()),
+        tops_(world_.supportTops()) {
+    const int yaw_count = std::max(1, static_cast<int>(std::lround(2 * M_PI / P_.yaw_step)));
+    for (const auto& sp : ctx.knowledge.placements) {
+      const double err = uprightError(sp, ctx.object.top);
+      for (int k = 0; k < yaw_count; ++k) orientations_.push_back({&sp, k * 2 * M_PI / yaw_count, err});
+    }
+    buildPlaces();
+  }
+
+  [[nodiscard]] Task<AccessCandidate> task() {
+    const std::string& obj = ctx_.object.name;
+    Task<AccessCandidate> t;
+    for (const EffortLevel l : levels_) t.levels.emplace_back(effortName(Ability::reach, l));
+
+    Stage<AccessCandidate> grid = stage("support_grid", StageKind::generator);
+    grid.expand = [this](const AccessCandidate& parent, std::size_t) {
+      std::vector<AccessCandidate> out;
+      for (std::size_t k = 0; k < places_.size(); ++k) out.push_back({static_cast<int>(k), parent.orientation, parent.grasp});
+      return out;
+    };
+    grid.subject = "search for the " + obj;
+    grid.when_empty = "finds no support top (grid " + centimetres(P_.grid_step) + ")";
+    t.stages.push_back(grid);
+
+    Stage<AccessCandidate> pl = stage("places_PL", StageKind::filter);
+    pl.check = [this](const AccessCandidate& c, std::size_t level) { return checkLevel(c.place, level); };
+    pl.subject = "place on a support top at effort '{level}'";
+    t.stages.push_back(pl);
+
+    Stage<AccessCandidate> po = stage("orientations_PO", StageKind::generator);
+    po.expand = [this](const AccessCandidate& parent, std::size_t) {
+      std::vector<AccessCandidate> out;
+      for (std::size_t k = 0; k < orientations_.size(); ++k) out.push_back({parent.place, static_cast<int>(k), parent.grasp});
+      return out;
+    };
+    po.subject = "place accessible with '{level}' effort";
+    po.when_empty = "finds no stable placement of the object";
+    t.stages.push_back(po);
+
+    Stage<AccessCandidate> up = stage("upright", StageKind::filter);
+    up.check = [this](const AccessCandidate& c, std::size_t) { return checkUpright(c.orientation); };
+    up.subject = "orientation of the " + obj + " at a place accessible with '{level}' effort";
+    t.stages.push_back(up);
+
+    Stage<AccessCandidate> poses = stage("placement_poses", StageKind::filter);
+    poses.check = [this](const AccessCandidate& c, std::size_t level) { return checkPose(c, level); };
+    poses.subject = "upright pose of the " + obj + " at a place accessible with '{level}' effort";
+    t.stages.push_back(poses);
+
+    Stage<AccessCandidate> gl = stage("grasps_GL", StageKind::generator);
+    gl.expand = [this](const AccessCandidate& parent, std::size_t) {
+      std::vector<AccessCandidate> out;
+      for (std::size_t k = 0; k < ctx_.knowledge.grasps.size(); ++k) {
+        out.push_back({parent.place, parent.orientation, static_cast<int>(k)});
+      }
+      return out;
+    };
+    gl.subject = "placement pose of the " + obj;
+    gl.when_empty = "has no gripper grasp of the object";
+    t.stages.push_back(gl);
+
+    Stage<AccessCandidate> pick = stage("ik_pick", StageKind::filter);
+    pick.check = [this](const AccessCandidate& c, std::size_t) { return checkPick(c.grasp); };
+    pick.expensive = true;
+    pick.subject = "grasp of the " + obj + " where it stands";
+    t.stages.push_back(pick);
+
+    // ik_place and path_carry share one planPlace call per candidate
+    // (memoized): ik_place passes when the placement's IK and Cartesian
+    // segments are found, path_carry when the carry path is too. The call's
+    // time is counted in ik_place.
+    Stage<AccessCandidate> ik = stage("ik_place", StageKind::filter);
+    ik.check = [this](const AccessCandidate& c, std::size_t) { return placeMemo(c).ik_why; };
+    ik.expensive = true;
+    ik.subject = "grasp of the " + obj + " at a place accessible with '{level}' effort";
+    t.stages.push_back(ik);
+
+    Stage<AccessCandidate> carry = stage("path_carry", StageKind::filter);
+    carry.check = [this](const AccessCandidate& c, std::size_t) { return placeMemo(c).carry_why; };
+    carry.expensive = true;
+    carry.subject = "carry of the " + obj + " to a place accessible with '{level}' effort";
+    t.stages.push_back(carry);
+
+    // Physics (Pandey et al. 2012, §IV: the placement "verified by
+    // physics"): released at its pose, the object must come to rest within
+    // max_settle_motion. After the IK, before the remaining paths (Fig. 6).
+    Stage<AccessCandidate> settle = stage("settle", StageKind::filter);
+    settle.check = [this](const AccessCandidate& c, std::size_t) { return checkSettle(c); };
+    settle.expensive = true;
+    settle.subject = "placement of the " + obj + " accessible with '{level}' effort";
+    t.stages.push_back(settle);
+
+    Stage<AccessCandidate> approach = stage("path_approach", StageKind::filter);
+    approach.check = [this](const AccessCandidate& c, std::size_t) { return checkApproach(c.grasp); };
+    approach.expensive = true;
+    approach.subject = "pick of the " + obj;
+    t.stages.push_back(approach);
+
+    Stage<AccessCandidate> back = stage("path_return", StageKind::filter);
+    back.check = [this](const AccessCandidate& c, std::size_t) { return checkReturn(c); };
+    back.expensive = true;
+    back.subject = "placement of the " + obj + " accessible with '{level}' effort";
+    t.stages.push_back(back);
+    return t;
+  }
+
+  /// The object's pose for c's orientation and place (world).
+  [[nodiscard]] twin::Pose pose(const AccessCandidate& c) const {
+    const Orientation& o = orientations_[static_cast<std::size_t>(c.orientation)];
+    const Place& p = places_[static_cast<std::size_t>(c.place)];
+    twin::Pose X = rotatedAboutVertical(*o.placement, o.yaw);
+    X.translation() += Eigen::Vector3d(p.point.x(), p.point.y(), p.top->z + P_.drop_height);
+    return X;
+  }
+
+  [[nodiscard]] Plan plan(const AccessCandidate& c, const std::string& level) {
+    const PickMotion& pick = *picks_.at(c.grasp).motion;
+    const PlaceMotion& place = *places_memo_.at(key(c)).motion;
+    const Place& p = places_[static_cast<std::size_t>(c.place)];
+    const twin::Pose X = pose(c);
+    Plan plan;
+    plan.task = "make_accessible";
+    plan.object = ctx_.object.name;
+    plan.support = p.top->body;
+    plan.X_object_tool = pick.grasp->X_object_tool;
+    plan.grasp_width = pick.grasp->width;
+    plan.grasp_index = static_cast<std::size_t>(c.grasp);
+    plan.grasp_center_offset = (pick.grasp->X_object_tool.translation() - ctx_.object.com).norm();
+    plan.X_W_place = X;
+    plan.q_grasp = pick.q_grasp;
+    plan.q_place = place.q_place;
+    plan.actions = buildActions(ctx_.motion, pick, place);
+    plan.effort = level;
+    plan.effort_see = effortName(Ability::see, p.see);
+    plan.effort_reach = effortName(Ability::reach, p.reach_level);
+    plan.reach_distance = nearestShoulder(human_, X * ctx_.object.com);
+    plan.upright_error = orientations_[static_cast<std::size_t>(c.orientation)].upright_error;
+    return plan;
+  }
+
+ private:
+  template <class M>
+  struct Memo {
+    std::optional<M> motion;
+    Rejection why;
+  };
+  struct PlaceMemo {
+    std::optional<PlaceMotion> motion;
+    Rejection ik_why;     // no IK or no Cartesian segment at the placement
+    Rejection carry_why;  // IK found, no carry path
+  };
+  using Key = std::tuple<int, int, int>;
+  static Key key(const AccessCandidate& c) { return {c.place, c.orientation, c.grasp}; }
+
+  static std::string firstReason(const StageReport& r, const std::string& fallback) {
+    return r.rejections.empty() ? fallback : r.rejections.begin()->first;
+  }
+
+  // Every grid point of every support top with the human's map at its
+  // centre-of-mass cell; nearest a shoulder first (the arm stretches least),
+  // ties in grid order. The map ignores the object itself (it is about to
+  // move) and the robot.
+  void buildPlaces() {
+    MightabilityOptions map_options;
+    map_options.ignore = {twin::objectBody(ctx_.object.name)};
+    const MightabilityMap& map =
+        humanMap(ctx_.kept_maps, ctx_.human.name, ctx_.object.name, world_, map_options, fresh_map_);
+    const double com_height = ctx_.knowledge.placements.empty() ? 0.0 : ctx_.knowledge.placements.front().com_height;
+    for (const auto& top : tops_) {
+      for (const Eigen::Vector2d& xy : gridOverTop(top, P_.grid_step)) {
+        Place p{&top, Eigen::Vector3d(xy.x(), xy.y(), top.z), 0.0, keep};
+        const Eigen::Vector3d com = p.point + Eigen::Vector3d(0, 0, com_height);
+        p.reach = nearestShoulder(human_, com);
+        const std::optional<EffortLevel> reach = map.leastAt(Ability::reach, com);
+        const std::optional<EffortLevel> see = map.leastAt(Ability::see, com);
+        if (!insidePolygon(top.polygon, xy, P_.edge_margin)) {
+          p.excluded = "is too near the support's edge";
+        } else if (!reach) {
+          p.excluded = "is out of the human's reach";
+        } else if (!see) {
+          p.excluded = "is hidden from the human";
+        } else {
+          p.see = *see;
+          p.reach_level = *reach;
+          p.effort = std::max(*see, *reach);
+        }
+        places_.push_back(p);
+      }
+    }
+    std::stable_sort(places_.begin(), places_.end(), [](const Place& a, const Place& b) { return a.reach < b.reach; });
+  }
+
+  Rejection checkLevel(int place, std::size_t level) const {
+    const Place& p = places_[static_cast<std::size_t>(place)];
+    if (p.excluded) return p.excluded;
+    const EffortLevel at = levels_[level];
+    const std::string name(effortName(Ability::reach, at));
+    if (p.effort > at) return "needs more than " + name + " effort";
+    if (p.effort < at) return "is accessible with less effort than " + name;
+    return keep;
+  }
+
+  Rejection checkUpright(int orientation) const {
+    if (orientations_[static_cast<std::size_t>(orientation)].upright_error > P_.max_upright_error) {
+      return "tilts its top more than " + degrees(P_.max_upright_error) + " from upright";
+    }
+    return keep;
+  }
+
+  // Footprint on the top and clearance from every other body, memoized per
+  // ⟨place, orientation⟩.
+  const Rejection& poseMemo(int place, int orientation) {
+    const std::pair<int, int> k{place, orientation};
+    auto it = poses_.find(k);
+    if (it != poses_.end()) return it->second;
+    Rejection why;
+    const Orientation& o = orientations_[static_cast<std::size_t>(orientation)];
+    const Place& p = places_[static_cast<std::size_t>(place)];
+    const std::vector<Eigen::Vector2d> fp = footprintAt(*o.placement, o.yaw, p.point.head<2>());
+    if (!footprintInside(fp, p.top->polygon, P_.edge_margin)) {
+      why = "puts the footprint over the support's edge";
+    } else {
+      world_.setObjectPose(ctx_.object.name, pose({place, orientation, -1}));
+      // The robot will move away; everything else must stay min_clearance off.
+      std::set<std::string> ignore = robot_bodies_;
+      ignore.insert(p.top->body);
+      ignore.insert("floor");
+      const std::vector<twin::Contact> near = world_.objectContacts(ctx_.object.name, P_.min_clearance, ignore);
+      world_.setObjectPose(ctx_.object.name, X_start_);
+      if (!near.empty()) {
+        const std::string self = twin::objectBody(ctx_.object.name);
+        const std::string& other = near.front().body_a == self ? near.front().body_b : near.front().body_a;
+        why = "is too close to " + other.substr(other.find('/') + 1) + " (under " + centimetres(P_.min_clearance) + ")";
+      }
+    }
+    return poses_.emplace(k, std::move(why)).first->second;
+  }
+
+  // The pose check, then the per-level cap: only the first max_triplets
+  // poses that pass, in search order (places, then orientations), go on to
+  // the motion checks. The rank is found by walking the level's pairs in that
+  // order up to c, each pose check memoized, so the answer depends on c and
+  // the level only.
+  Rejection checkPose(const AccessCandidate& c, std::size_t level) {
+    const Rejection& why = poseMemo(c.place, c.orientation);
+    if (why) return why;
+    LevelCap& cap = caps_[level];
+    const std::size_t n_o = orientations_.size();
+    const std::size_t target = static_cast<std::size_t>(c.place) * n_o + static_cast<std::size_t>(c.orientation);
+    for (; cap.next <= target; ++cap.next) {
+      const int p = static_cast<int>(cap.next / n_o);
+      const int o = static_cast<int>(cap.next % n_o);
+      if (checkLevel(p, level) || checkUpright(o) || poseMemo(p, o)) continue;
+      cap.within.emplace(std::make_pair(p, o), cap.kept < P_.max_triplets);
+      ++cap.kept;
+    }
+    if (cap.within.at({c.place, c.orientation})) return keep;
+    return "is beyond max_triplets (" + std::to_string(P_.max_triplets) + " poses kept at this effort)";
+  }
+
+  // Grasps GL with IK and collision at the pick (Fig. 6 block 2), planned
+  // once across the levels; the first max_grasps that succeed, in grasp order.
+  Rejection checkPick(int grasp) {
+    auto it = picks_.find(grasp);
+    if (it == picks_.end()) {
+      Memo<PickMotion> m;
+      if (picked_ >= P_.motion.max_grasps) {
+        m.why = "is beyond max_grasps (" + std::to_string(P_.motion.max_grasps) + " grasps kept)";
+      } else {
+        StageReport scratch;
+        m.motion = planPick(ctx_.motion, ctx_.knowledge.grasps[static_cast<std::size_t>(grasp)], scratch);
+        if (m.motion) {
+          ++picked_;
+        } else {
+          m.why = "has " + firstReason(scratch, "no IK at the grasp");
+        }
+      }
+      it = picks_.emplace(grasp, std::move(m)).first;
+    }
+    return it->second.why;
+  }
+
+  const PlaceMemo& placeMemo(const AccessCandidate& c) {
+    auto it = places_memo_.find(key(c));
+    if (it == places_memo_.end()) {
+      PlaceMemo m;
+      StageReport ik, carry;
+      m.motion = planPlace(ctx_.motion, *picks_.at(c.grasp).motion, pose(c), ik, carry);
+      if (!m.motion) {
+        if (!ik.rejections.empty() || carry.rejections.empty()) {
+          m.ik_why = "has " + firstReason(ik, "no IK at the placement");
+        } else {
+          m.carry_why = "has " + firstReason(carry, "no carry path");
+        }
+      }
+      it = places_memo_.emplace(key(c), std::move(m)).first;
+    }
+    return it->second;
+  }
+
+  // The object released at its pose (the robot where the plan starts, every
+  // other object where it is), the world stepped until everything rests;
+  // memoized per ⟨place, orientation⟩, the world restored after.
+  Rejection checkSettle(const AccessCandidate& c) {
+    const std::pair<int, int> k{c.place, c.orientation};
+    auto it = settles_.find(k);
+    if (it == settles_.end()) {
+      Rejection why;
+      {
+        WorldGuard guard(world_);
+        world_.setObjectPose(ctx_.object.name, pose(c));
+        const twin::SettleReport r = world_.settle();
+        const auto moved = r.displacement.find(ctx_.object.name);
+        const double d = moved == r.displacement.end() ? 0.0 : moved->second;
+        if (!r.at_rest) {
+          why = "does not come to rest when released (physics settle)";
+        } else if (d > P_.max_settle_motion) {
+          why = "moves " + centimetres(d) + " when released (physics settle, limit " +
+                centimetres(P_.max_settle_motion) + ")";
+        }
+      }
+      it = settles_.emplace(k, std::move(why)).first;
+    }
+    return it->second;
+  }
+
+  Rejection checkApproach(int grasp) {
+    auto it = approach_.find(grasp);
+    if (it == approach_.end()) {
+      StageReport scratch;
+      Rejection why;
+      if (!planApproachPath(ctx_.motion, *picks_.at(grasp).motion, scratch)) {
+        why = "has " + firstReason(scratch, "no path to the pre-grasp");
+      }
+      it = approach_.emplace(grasp, why).first;
+    }
+    return it->second;
+  }
+
+  Rejection checkReturn(const AccessCandidate& c) {
+    auto it = return_.find(key(c));
+    if (it == return_.end()) {
+      StageReport scratch;
+      Rejection why;
+      if (!planReturnPath(ctx_.motion, *places_memo_.at(key(c)).motion, pose(c), scratch)) {
+        why = "has " + firstReason(scratch, "no path back to the start");
+      }
+      it = return_.emplace(key(c), why).first;
+    }
+    return it->second;
+  }
+
+  struct LevelCap {
+    std::size_t next{0};  // next ⟨place, orientation⟩ pair to rank, place-major
+    std::size_t kept{0};  // pairs that passed so far
+    std::map<std::pair<int, int>, bool> within;  // passing pair → among the first max_triplets
+  };
+
+  TaskContext& ctx_;
+  const MakeAccessibleParams& P_;
+  twin::World& world_;
+  const twin::HumanFrames human_;
+  const std::vector<EffortLevel> levels_;
+  const twin::Pose X_start_;
+  const std::set<std::string> robot_bodies_;
+  const std::vector<twin::SupportTop> tops_;
+  std::optional<MightabilityMap> fresh_map_;
+  std::vector<Orientation> orientations_;
+  std::vector<Place> places_;
+  std::map<std::pair<int, int>, Rejection> poses_;
+  std::map<std::size_t, LevelCap> caps_;
+  std::map<int, Memo<PickMotion>> picks_;
+  std::size_t picked_{0};
+  std::map<Key, PlaceMemo> places_memo_;
+  std::map<std::pair<int, int>, Rejection> settles_;
+  std::map<int, Rejection> approach_;
+  std::map<Key, Rejection> return_;
+};
 
 }  // namespace
 
 PlanResult planMakeAccessible(TaskContext& ctx) {
-  const auto t_start = Clock::now();
-  const MakeAccessibleParams& P = ctx.request.make_accessible;
-  twin::World& world = ctx.motion.checker.world();
-  const twin::HumanFrames human = twin::humanFrames(ctx.human);
-  const std::string object_body = twin::objectBody(ctx.object.name);
-
+  const auto t_start = std::chrono::steady_clock::now();
   PlanResult result;
-  std::vector<std::string> levels_tried;
-  auto triedText = [&]() {
-    std::string t;
-    for (const auto& l : levels_tried) t += (t.empty() ? "'" : ", '") + l + "'";
-    return t;
-  };
-  auto finish = [&](StageReport& failed, const std::string& where) {
-    result.reason = describeFailure(failed) + where;
-    result.total_ms = msSince(t_start);
+  if (ctx.knowledge.placements.empty()) {
+    result.reason = "make_accessible: the " + ctx.object.name + " has no stable placement to put it down in";
     return result;
-  };
-  const std::string every_level = " at every effort level of the human ('arm' to 'displacement')";
-
-  // Orientations PO: stable placements turned about the vertical, top upright.
-  StageReport po{"orientations_PO"};
-  auto t0 = Clock::now();
-  std::vector<Orientation> orientations;
-  const int yaw_count = std::max(1, static_cast<int>(std::lround(2 * M_PI / P.yaw_step)));
-  for (const auto& sp : ctx.knowledge.placements) {
-    const double err = uprightError(sp, ctx.object.top);
-    for (int k = 0; k < yaw_count; ++k) {
-      ++po.in;
-      if (err > P.max_upright_error) {
-        po.reject("top not upright");
-        continue;
-      }
-      orientations.push_back({&sp, k * 2 * M_PI / yaw_count, err});
-    }
   }
-  po.out = orientations.size();
-  po.ms = msSince(t0);
-  result.stages.push_back(po);
-  if (orientations.empty()) return finish(result.stages.back(), every_level);
-
-  // Places PL: grid points on support tops whose centre-of-mass cell the
-  // human sees and reaches, each with the least effort that does both. The
-  // map ignores the object itself (it is about to move) and the robot.
-  StageReport pl{"places_PL"};
-  t0 = Clock::now();
-  MightabilityOptions map_options;
-  map_options.ignore = {object_body};
-  std::optional<MightabilityMap> fresh_map;
-  const MightabilityMap& map = humanMap(ctx.kept_maps, ctx.human.name, ctx.object.name, world, map_options, fresh_map);
-  const std::vector<twin::SupportTop> tops = world.supportTops();
-  const double com_height = ctx.knowledge.placements.front().com_height;
-  std::vector<Place> places;
-  for (const auto& top : tops) {
-    for (const Eigen::Vector2d& xy : gridOverTop(top, P.grid_step)) {
-      const double x = xy.x();
-      const double y = xy.y();
-      ++pl.in;
-      if (!insidePolygon(top.polygon, {x, y}, P.edge_margin)) {
-        pl.reject("too near the support's edge");
-        continue;
-      }
-      const Eigen::Vector3d point(x, y, top.z);
-      const Eigen::Vector3d com = point + Eigen::Vector3d(0, 0, com_height);
-      const std::optional<EffortLevel> reach = map.leastAt(Ability::reach, com);
-      if (!reach) {
-        pl.reject("out of the human's reach");
-        continue;
-      }
-      const std::optional<EffortLevel> see = map.leastAt(Ability::see, com);
-      if (!see) {
-        pl.reject("hidden from the human");
-        continue;
-      }
-      places.push_back({&top, point, nearestShoulder(human, com), std::max(*see, *reach), *see, *reach});
-    }
-  }
-  // Least effort first; within a level, the nearer a place is to a shoulder,
-  // the less the arm stretches.
-  std::stable_sort(places.begin(), places.end(), [](const Place& a, const Place& b) {
-    return a.effort != b.effort ? a.effort < b.effort : a.reach < b.reach;
-  });
-  pl.out = places.size();
-  pl.ms = msSince(t0);
-  result.stages.push_back(pl);
-  if (places.empty()) return finish(result.stages.back(), every_level);
-
-  StageReport tr{"placement_poses"};
-  StageReport gl{"grasps_GL"};
-  StageReport ik{"ik_place"};
-  StageReport approach_path{"path_approach"};
-  StageReport carry{"path_carry"};
-  StageReport back{"path_return"};
-  const twin::Pose X_W_object_start = world.objectPose(ctx.object.name);
-  const std::set<std::string> robot_bodies = world.robotBodyNames();
-  std::vector<PickMotion> picks;
-  bool picks_planned = false;
-  double ik_ms = 0.0;
-  auto record = [&]() {
-    result.stages.push_back(tr);
-    if (!picks_planned) return;
-    result.stages.push_back(gl);
-    if (picks.empty()) return;
-    ik.ms = ik_ms - approach_path.ms - carry.ms - back.ms;
-    result.stages.push_back(ik);
-    result.stages.push_back(approach_path);
-    result.stages.push_back(carry);
-    result.stages.push_back(back);
-  };
-
-  // The outer loop: one effort level at a time, least first.
-  for (const EffortLevel level : levelsOf(Ability::reach)) {
-    const auto first = std::find_if(places.begin(), places.end(), [&](const Place& p) { return p.effort >= level; });
-    // Places needing no more than `level` but more than the previous levels.
-    std::vector<const Place*> level_places;
-    for (auto it = first; it != places.end() && it->effort <= level; ++it) level_places.push_back(&*it);
-    if (level_places.empty()) continue;
-    const std::string level_name(effortName(Ability::reach, level));
-    levels_tried.push_back(level_name);
-
-    // Triplet stage: ⟨place, orientation⟩ on the top, clear of other bodies.
-    t0 = Clock::now();
-    std::vector<Triplet> triplets;
-    for (const Place* place : level_places) {
-      if (triplets.size() >= P.max_triplets) break;
-      for (const auto& o : orientations) {
-        if (triplets.size() >= P.max_triplets) break;
-        ++tr.in;
-        const std::vector<Eigen::Vector2d> fp = footprintAt(*o.placement, o.yaw, place->point.head<2>());
-        if (!footprintInside(fp, place->top->polygon, P.edge_margin)) {
-          tr.reject("footprint off the support");
-          continue;
-        }
-        twin::Pose X = rotatedAboutVertical(*o.placement, o.yaw);
-        X.translation() += Eigen::Vector3d(place->point.x(), place->point.y(), place->top->z + P.drop_height);
-        world.setObjectPose(ctx.object.name, X);
-        // The robot will move away; everything else must stay min_clearance off.
-        std::set<std::string> ignore = robot_bodies;
-        ignore.insert(place->top->body);
-        ignore.insert("floor");
-        if (!world.objectContacts(ctx.object.name, P.min_clearance, ignore).empty()) {
-          tr.reject("closer than min_clearance to another body");
-          continue;
-        }
-        const Eigen::Vector3d com = X * ctx.object.com;
-        triplets.push_back({X, place, &o, nearestShoulder(human, com)});
-      }
-    }
-    world.setObjectPose(ctx.object.name, X_W_object_start);
-    tr.out += triplets.size();
-    tr.ms += msSince(t0);
-    if (triplets.empty()) continue;
-
-    // Grasps GL with IK and collision at the pick (Fig. 6 block 2): they do
-    // not depend on the level, so they are planned once.
-    if (!picks_planned) {
-      picks_planned = true;
-      t0 = Clock::now();
-      for (const auto& g : ctx.knowledge.grasps) {
-        if (picks.size() >= P.motion.max_grasps) break;
-        ++gl.in;
-        if (auto pick = planPick(ctx.motion, g, gl)) picks.push_back(std::move(*pick));
-      }
-      gl.out = picks.size();
-      gl.ms = msSince(t0);
-      if (picks.empty()) break;
-    }
-
-    // IK and collision at the placement for each pair; the paths come last
-    // (Fig. 6 block 7), only for pairs that passed everything else.
-    t0 = Clock::now();
-    for (const auto& t : triplets) {
-      for (auto& pick : picks) {
-        ++ik.in;
-        auto place = planPlace(ctx.motion, pick, t.X_W_object, ik, carry);
-        if (!place) continue;
-        ++ik.out;
-        if (!planApproachPath(ctx.motion, pick, approach_path)) continue;
-        if (!planReturnPath(ctx.motion, *place, t.X_W_object, back)) continue;
-        Plan plan;
-        plan.task = "make_accessible";
-        plan.object = ctx.object.name;
-        plan.support = t.place->top->body;
-        plan.X_object_tool = pick.grasp->X_object_tool;
-        plan.grasp_width = pick.grasp->width;
-        plan.X_W_place = t.X_W_object;
-        plan.q_grasp = pick.q_grasp;
-        plan.q_place = place->q_place;
-        plan.actions = buildActions(ctx.motion, pick, *place);
-        plan.effort = level_name;
-        plan.effort_see = effortName(Ability::see, t.place->see);
-        plan.effort_reach = effortName(Ability::reach, t.place->reach_level);
-        plan.reach_distance = t.reach;
-        plan.upright_error = t.orientation->upright_error;
-        ik_ms += msSince(t0);
-        record();
-        result.status = PlanStatus::success;
-        result.plan = std::move(plan);
-        result.total_ms = msSince(t_start);
-        return result;
-      }
-    }
-    ik_ms += msSince(t0);
-  }
-  record();
-  const std::string where = " at the human's effort level" + std::string(levels_tried.size() > 1 ? "s " : " ") +
-                            triedText() + " (tried least first)";
-  if (!picks_planned || picks.empty()) return finish(result.stages.back(), where);
-  // Name the last stage that had candidates and lost them all.
-  const std::size_t n = result.stages.size();
-  const std::size_t failed = back.in > 0 ? n - 1 : approach_path.in > 0 ? n - 3 : carry.in > 0 ? n - 2 : n - 4;
-  return finish(result.stages[failed], where);
+  AccessSearch search(ctx);
+  const Task<AccessCandidate> task = search.task();
+  SearchResult<AccessCandidate> found = runSearch(task, SearchOptions<AccessCandidate>{}, ctx.search);
+  copyReport(found, result);
+  // The whole plan's time: the human's map and the candidate sets too.
+  result.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
+  if (!found.found()) return result;
+  result.plan = search.plan(*found.answer, found.report.level);
+  result.status = PlanStatus::success;
+  return result;
 }
 
 }  // namespace tandem::planner::detail

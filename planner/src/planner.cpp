@@ -107,7 +107,7 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
   twin::HumanSpec human = *human_spec;
   human.pose = belief.humanPose(human.name);
   if (!kept_maps_) kept_maps_ = std::make_shared<detail::KeptMaps>();
-  detail::TaskContext ctx{request, *object, human, knowledge(*object), motion, kept_maps_.get()};
+  detail::TaskContext ctx{request, *object, human, knowledge(*object), motion, kept_maps_.get(), options_.search};
   PlanResult result = detail::planMakeAccessible(ctx);
   // The lifting capability of the chosen grasp, for the report and for the
   // sequencer's pre-grasp rotation threshold.

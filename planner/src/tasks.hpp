@@ -29,8 +29,13 @@ struct TaskContext {
   const ObjectKnowledge& knowledge;
   MotionContext& motion;
   KeptMaps* kept_maps{nullptr};  ///< null: every plan builds its maps afresh
+  SearchMode search{SearchMode::hierarchy};
 };
 
+/// make_accessible: the object on a support top where ctx.human sees and
+/// reaches it with the least effort, searched with the constraint hierarchy
+/// (levels: the human's reach efforts, least first); the result's stages are
+/// the hierarchy report's, a failure's reason its failure sentence.
 [[nodiscard]] PlanResult planMakeAccessible(TaskContext& ctx);
 
 /// What place needs: no human; the support is request.support.

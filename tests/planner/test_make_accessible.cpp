@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 namespace tp = tandem::planner;
 namespace tt = tandem::twin;
 
@@ -79,11 +81,26 @@ TEST_F(MakeAccessibleTest, ConfigurationsPutTheToolOnTheGrasp) {
 TEST_F(MakeAccessibleTest, ReportsEveryStageInHierarchyOrder) {
   const tp::PlanResult r = planner_->plan(request("bottle"), *world_);
   ASSERT_TRUE(r.ok()) << r.reason;
+  // The constraint hierarchy's stages, in search order (places outermost,
+  // so the first feasible plan is the least-stretch place of the least
+  // effort level); ik_pick is its own stage, path_carry follows ik_place
+  // since both come from one placement-motion check, and the physics settle
+  // comes before the last paths.
   std::vector<std::string> names;
   for (const auto& s : r.stages) names.push_back(s.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"orientations_PO", "places_PL", "placement_poses", "grasps_GL",
-                                             "ik_place", "path_approach", "path_carry", "path_return"}));
-  for (const auto& s : r.stages) EXPECT_LE(s.out, s.in) << s.name;
+  EXPECT_EQ(names, (std::vector<std::string>{"support_grid", "places_PL", "orientations_PO", "upright",
+                                             "placement_poses", "grasps_GL", "ik_pick", "ik_place", "path_carry",
+                                             "settle", "path_approach", "path_return"}));
+  const std::set<std::string> generators{"support_grid", "orientations_PO", "grasps_GL"};
+  for (const auto& s : r.stages) {
+    if (!generators.count(s.name)) {
+      EXPECT_LE(s.out, s.in) << s.name;
+    }
+    EXPECT_GT(s.in, 0u) << s.name;  // the answer passed every stage
+  }
+  // The answering level is the plan's effort; the expensive checks are counted.
+  EXPECT_EQ(r.plan->effort, "arm");
+  EXPECT_GE(r.expensive_checks, 4u);
   // Actions in the order the paper's pick-and-place consists of.
   std::vector<std::string> actions;
   for (const auto& a : r.plan->actions) actions.push_back(a.name);
@@ -115,11 +132,19 @@ TEST_F(MakeAccessibleTest, AHumanOutOfReachIsExplainedNotThrown) {
   world_->setHumanPose("alice", far);
   const tp::PlanResult r = planner_->plan(request("mug"), *world_);
   EXPECT_FALSE(r.ok());
-  EXPECT_NE(r.reason.find("places_PL"), std::string::npos) << r.reason;
-  EXPECT_NE(r.reason.find("out of the human's reach"), std::string::npos) << r.reason;
-  ASSERT_FALSE(r.stages.empty());
-  EXPECT_EQ(r.stages.back().name, "places_PL");
-  EXPECT_EQ(r.stages.back().out, 0u);
+  // The failure sentence names the places the human's map rejects...
+  EXPECT_NE(r.reason.find("every place on a support top at effort 'arm' is out of the human's reach"),
+            std::string::npos)
+      << r.reason;
+  // ...and the report shows places_PL as the stage that emptied: it received
+  // every grid place, kept none, and no later stage ran.
+  ASSERT_EQ(r.stages.size(), 12u);
+  ASSERT_EQ(r.stages[1].name, "places_PL");
+  EXPECT_GT(r.stages[1].in, 0u);
+  EXPECT_EQ(r.stages[1].out, 0u);
+  EXPECT_GT(r.stages[1].rejections.at("is out of the human's reach"), 0u);
+  for (std::size_t k = 2; k < r.stages.size(); ++k) EXPECT_EQ(r.stages[k].in, 0u) << r.stages[k].name;
+  EXPECT_EQ(r.expensive_checks, 0u);
 }
 
 TEST_F(MakeAccessibleTest, TasksWithoutAPlannerFailWithAReason) {
@@ -176,8 +201,91 @@ TEST_F(MakeAccessibleTest, FailureNamesTheEffortLevelsTried) {
   world_->setHumanPose("alice", far);
   const tp::PlanResult r = planner_->plan(request("mug"), *world_);
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.reason.find("every effort level"), std::string::npos) << r.reason;
-  EXPECT_NE(r.reason.find("'displacement'"), std::string::npos) << r.reason;
+  // One clause per effort level, least first, each naming its level.
+  std::size_t at = 0;
+  for (const char* level : {"'arm'", "'torso'", "'whole_body'", "'displacement'"}) {
+    const std::size_t next = r.reason.find(std::string("at effort ") + level + " is out of the human's reach", at);
+    ASSERT_NE(next, std::string::npos) << level << ": " << r.reason;
+    at = next;
+  }
+}
+
+TEST_F(MakeAccessibleTest, ACrowdedLevelIsExplainedByThePosesItRejects) {
+  // Every other body within 2 m: no placement pose at any level keeps the
+  // clearance, so the sentence names the placement poses and the level.
+  tp::TaskRequest req = request("mug");
+  req.make_accessible.min_clearance = 2.0;
+  const tp::PlanResult r = planner_->plan(req, *world_);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.reason.find("every upright pose of the mug at a place accessible with 'arm' effort is too close to "),
+            std::string::npos)
+      << r.reason;
+  EXPECT_NE(r.reason.find("(under 200 cm)"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.expensive_checks, 0u);  // no motion was planned
+}
+
+TEST_F(MakeAccessibleTest, MaxTripletsCapsThePosesTriedPerLevel) {
+  // The default plan's pose is the n-th that passed placement_poses at its
+  // level (the lazy search stops there), so a cap of n keeps the plan...
+  const tp::PlanResult all = planner_->plan(request("mug"), *world_);
+  ASSERT_TRUE(all.ok()) << all.reason;
+  ASSERT_EQ(all.plan->effort, "arm");  // the first level: its counts are the report's
+  const auto poses = [](const tp::PlanResult& r) {
+    for (const auto& s : r.stages) {
+      if (s.name == "placement_poses") return s;
+    }
+    return tp::StageReport("missing");
+  };
+  const std::size_t n = poses(all).out;
+  ASSERT_GE(n, 2u);  // the scene makes the first pose fail the motion checks
+  tp::TaskRequest req = request("mug");
+  req.make_accessible.max_triplets = n;
+  const tp::PlanResult capped = planner_->plan(req, *world_);
+  ASSERT_TRUE(capped.ok()) << capped.reason;
+  EXPECT_EQ(capped.plan->X_W_place.matrix(), all.plan->X_W_place.matrix());
+  EXPECT_EQ(capped.plan->grasp_index, all.plan->grasp_index);
+  // ...and a cap of n - 1 cuts it off at that level: the n-th pose is rejected.
+  req.make_accessible.max_triplets = n - 1;
+  const tp::PlanResult cut = planner_->plan(req, *world_);
+  const std::string beyond = "is beyond max_triplets (" + std::to_string(n - 1) + " poses kept at this effort)";
+  EXPECT_GT(poses(cut).rejections.count(beyond), 0u);
+  if (cut.ok()) {
+    EXPECT_FALSE(cut.plan->X_W_place.isApprox(all.plan->X_W_place, 1e-9));
+  }
+  // With none allowed on to the motion checks, nothing is planned at any level.
+  req.make_accessible.max_triplets = 0;
+  const tp::PlanResult none = planner_->plan(req, *world_);
+  ASSERT_FALSE(none.ok());
+  EXPECT_NE(none.reason.find("is beyond max_triplets (0 poses kept at this effort)"), std::string::npos)
+      << none.reason;
+  EXPECT_EQ(none.expensive_checks, 0u);
+}
+
+TEST_F(MakeAccessibleTest, ThePhysicsSettleRejectsAPlacementThatMoves) {
+  // The default plan's placement settles (it is released 2 mm above the top,
+  // so it drops that far)...
+  const tp::PlanResult all = planner_->plan(request("mug"), *world_);
+  ASSERT_TRUE(all.ok()) << all.reason;
+  const auto stageOf = [](const tp::PlanResult& r, const std::string& name) {
+    for (const auto& s : r.stages) {
+      if (s.name == name) return s;
+    }
+    return tp::StageReport("missing");
+  };
+  EXPECT_EQ(stageOf(all, "settle").out, 1u);
+  // ...but not with no motion allowed. Only the poses up to the default
+  // plan's go on (max_triplets), so the search stays short.
+  tp::TaskRequest req = request("mug");
+  req.make_accessible.max_triplets = stageOf(all, "placement_poses").out;
+  req.make_accessible.max_settle_motion = 0.0;
+  const tp::PlanResult none = planner_->plan(req, *world_);
+  ASSERT_FALSE(none.ok());
+  EXPECT_NE(none.reason.find("every placement of the mug accessible with 'arm' effort moves "), std::string::npos)
+      << none.reason;
+  EXPECT_NE(none.reason.find(" when released (physics settle, limit 0 cm)"), std::string::npos) << none.reason;
+  const tp::StageReport settle = stageOf(none, "settle");
+  EXPECT_GT(settle.in, 0u);
+  EXPECT_EQ(settle.out, 0u);
 }
 
 TEST_F(MakeAccessibleTest, AKeptMapPlansAsAFreshOne) {

@@ -37,6 +37,9 @@ struct MakeAccessibleParams {
   double yaw_step{M_PI / 4.0};      ///< rad: turns of each stable placement about the vertical
   double drop_height{0.002};        ///< m: the object is released this far above the top
   std::size_t max_triplets{60};     ///< ⟨place, orientation⟩ pairs tried with IK, best first
+  /// m: how far the released object may move while physics settles it at
+  /// its placement (the `settle` stage); the sequencer's postcondition default.
+  double max_settle_motion{0.01};
   MotionParams motion;
 };
 
