@@ -59,6 +59,6 @@ sequence:
 expectations:
   success: true
   objects:
-    - {object: mug, on_support: any, reachable_by: alice, min_clearance: 0.05, max_settle_motion: 0.01}
-    - {object: bottle, on_support: any, reachable_by: alice, min_clearance: 0.05, max_settle_motion: 0.01}
-    - {object: small_box, on_support: any, reachable_by: alice, min_clearance: 0.05, max_settle_motion: 0.01}
+    - {object: mug, on_support: any, reachable_by: alice, min_clearance: 0.05, max_settle_motion: 0.01, max_top_tilt: "10deg"}
+    - {object: bottle, on_support: any, reachable_by: alice, min_clearance: 0.05, max_settle_motion: 0.01, max_top_tilt: "10deg"}
+    - {object: small_box, on_support: any, reachable_by: alice, min_clearance: 0.05, max_settle_motion: 0.01, max_top_tilt: "10deg"}

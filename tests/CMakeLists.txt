@@ -42,11 +42,13 @@ tandem_add_test_suite(tandem_planner_tests
   planner/test_dynamics.cpp
   planner/test_gripper_grasps.cpp
   planner/test_handle_grasps.cpp
+  planner/test_hierarchy_vs_flat.cpp
   planner/test_human_hand_grasps.cpp
   planner/test_joint_path.cpp
   planner/test_kinematic_chain.cpp
   planner/test_knowledge_cache.cpp
   planner/test_make_accessible.cpp
+  planner/test_make_accessible_fig9.cpp
   planner/test_mightability.cpp
   planner/test_motion.cpp
   planner/test_numeric_ik.cpp
@@ -421,8 +423,10 @@ set_tests_properties(install.consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 if(TANDEM_BUILD_BENCH)
   add_test(NAME bench.smoke COMMAND tandem_bench --benchmark_min_time=0.01)
   set_tests_properties(bench.smoke PROPERTIES TIMEOUT 600)
-  # The IK benches' 10k-pose comparison uses 500 poses and the task plan times 3 seeds in the smoke run.
-  set_tests_properties(bench.smoke PROPERTIES ENVIRONMENT "TANDEM_BENCH_IK_POSES=500;TANDEM_BENCH_PLAN_SEEDS=3")
+  # The IK benches' 10k-pose comparison uses 500 poses, the task plan times 3 seeds and the
+  # hierarchy-vs-flat comparison on real tasks 1 seed in the smoke run.
+  set_tests_properties(bench.smoke PROPERTIES ENVIRONMENT
+                       "TANDEM_BENCH_IK_POSES=500;TANDEM_BENCH_PLAN_SEEDS=3;TANDEM_BENCH_FLAT_SEEDS=1")
 endif()
 
 # tandem mightability: counts per effort level, the picture, and bad input.
