@@ -68,10 +68,8 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
   const bool hide = request.task == "hide";
   if (request.task != "make_accessible" && request.task != "pregrasp_rotate" && request.task != "place" && !hold &&
       !hide) {
-    PlanResult r;
-    r.reason = "task '" + request.task +
-               "' has no planner; this build plans make_accessible, pregrasp_rotate, place, show, give and hide";
-    return r;
+    throw std::invalid_argument("Planner: unknown task '" + request.task +
+                                "'; expected make_accessible, pregrasp_rotate, place, show, give or hide");
   }
   const bool needs_human = request.task == "make_accessible" || hold || hide;
   // show and give end with the object held up; every task starts with the gripper empty.

@@ -147,12 +147,16 @@ TEST_F(MakeAccessibleTest, AHumanOutOfReachIsExplainedNotThrown) {
   EXPECT_EQ(r.expensive_checks, 0u);
 }
 
-TEST_F(MakeAccessibleTest, TasksWithoutAPlannerFailWithAReason) {
+// Every task the scenario loader accepts has a planner; another name is misuse.
+TEST_F(MakeAccessibleTest, UnknownTaskIsMisuse) {
   tp::TaskRequest r = request("mug");
-  r.task = "juggle";  // every task the scenario loader accepts has a planner once hide lands
-  const tp::PlanResult result = planner_->plan(r, *world_);
-  EXPECT_FALSE(result.ok());
-  EXPECT_NE(result.reason.find("task 'juggle' has no planner yet"), std::string::npos) << result.reason;
+  r.task = "juggle";
+  try {
+    (void)planner_->plan(r, *world_);
+    FAIL() << "an unknown task must throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown task 'juggle'"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(MakeAccessibleTest, UnknownObjectIsMisuse) {

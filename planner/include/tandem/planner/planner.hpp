@@ -71,7 +71,8 @@ class Planner {
   Planner(Planner&&) noexcept;
 
   /// Plans `request` in a private clone of `belief`; `belief` is not changed.
-  /// A request naming an unknown object or human is misuse and throws.
+  /// A request naming an unknown task, object or human is misuse and throws
+  /// std::invalid_argument.
   [[nodiscard]] PlanResult plan(const TaskRequest& request, const twin::World& belief);
 
   [[nodiscard]] const KinematicChain& chain() const { return chain_; }
