@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,9 @@ void BM_TaskPlanTimes(benchmark::State& state) {
   state.counters["success"] = static_cast<double>(found) / seeds;
   state.SetLabel(request.task + " " + request.object);
 }
-BENCHMARK(BM_TaskPlanTimes)->DenseRange(0, 6)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TaskPlanTimes)
+    ->DenseRange(0, static_cast<int>(std::size(kSteps)) - 1)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
