@@ -17,8 +17,8 @@
 // checks_ratio (flat / hierarchy, of the medians), same_plan (the fraction of
 // seeds whose two plans agree: same grasp, X_W_place within 1e-9).
 //
-// To add a task (show, give, hide): append one row to kCases with its
-// scenario, step index and a shrink function setting that task's params.
+// To add a case: append one row to kCases with its scenario, step index and
+// a shrink function setting that task's params.
 #include <tandem/behaviors/task_config.hpp>
 #include <tandem/planner/planner.hpp>
 #include <tandem/twin/loaders.hpp>
@@ -55,14 +55,37 @@ void shrinkMakeAccessible(tp::TaskRequest& r) {
   r.make_accessible.motion.max_grasps = 4;
 }
 
+void shrinkHide(tp::TaskRequest& r) {
+  r.hide.grid_step = 0.08;
+  r.hide.yaw_step = M_PI / 2.0;
+  r.hide.motion.max_grasps = 4;
+}
+
+// show and give search a box of hold points in front of the eye, the
+// object's orientations in space and every gripper grasp.
+void shrinkHold(tp::ShowParams& hold) {
+  hold.grid_step = 0.10;
+  hold.max_places = 3;
+  hold.max_orientations = 4;
+  hold.max_feasible = 2;
+}
+void shrinkShow(tp::TaskRequest& r) { shrinkHold(r.show); }
+void shrinkGive(tp::TaskRequest& r) { shrinkHold(r.give.hold); }
+
 // place: the mug on the box, the small box in a region of the table;
-// make_accessible: the three objects of Fig. 9(e)-(h), each from the start.
+// make_accessible: the three objects of Fig. 9(e)-(h), each from the start;
+// hide: Fig. 10's two objects (upright, then laid down); show: the toy horse
+// (Fig. 7); give: the bottle (Fig. 8).
 const HierarchyCase kCases[] = {
     {"place_on_box.yaml", 0, shrinkPlace},
     {"place_on_box.yaml", 1, shrinkPlace},
     {"make_accessible_three.yaml", 0, shrinkMakeAccessible},
     {"make_accessible_three.yaml", 1, shrinkMakeAccessible},
     {"make_accessible_three.yaml", 2, shrinkMakeAccessible},
+    {"hide_two.yaml", 0, shrinkHide},
+    {"hide_two.yaml", 1, shrinkHide},
+    {"show_horse.yaml", 0, shrinkShow},
+    {"give_bottle.yaml", 0, shrinkGive},
 };
 
 // TANDEM_BENCH_FLAT_SEEDS, else TANDEM_BENCH_PLAN_SEEDS, else 20.
