@@ -1,6 +1,7 @@
-# A heavy kettle (2.5 kg) stands far out on the table with its handle turned
-# to the side (Chang & Pollard, §IV): the handle is reachable directly, but only
-# in postures with a small payload margin; turning the kettle about the
+# A heavy kettle (2.5 kg) stands out on the table (x 0.78 m, as in
+# kettle_sweep.yaml: from 0.95 m its pregrasp_rotate step finds no plan) with
+# its handle turned to the side (Chang & Pollard, §IV): the handle is
+# reachable directly, but only in postures with a small payload margin; turning the kettle about the
 # vertical first gives a grasping posture with a larger margin.
 # `tandem pregrasp kettle_heavy.yaml --object kettle` prints both.
 name: kettle_heavy
@@ -27,7 +28,7 @@ objects:
     mass: 2.5
     front: [1, 0, 0]
     top: [0, 0, 1]
-    pose: {xyz: [0.95, 0.0, 0.741], rpy: [0, 0, "90deg"]}
+    pose: {xyz: [0.78, 0.0, 0.741], rpy: [0, 0, "90deg"]}
     color: [0.75, 0.75, 0.78, 1]
 sequence:
   - {task: pregrasp_rotate, object: kettle}

@@ -101,12 +101,7 @@ tandem_add_test_suite(tandem_behaviors_tests
 # scenario file is picked up), `tandem test FILE`: it exits 0 when every step
 # succeeds and every expectation in the file holds. Step pictures are on, as
 # `tandem run` makes them by default. Each takes about 1 s (issue 6 report).
-# kettle_heavy.yaml is left out: it is the scene of `tandem pregrasp`'s payload
-# comparison (scenario.pregrasp.kettle_heavy below), and its pregrasp_rotate
-# step does not plan on the twin (the straight approach to the handle collides
-# at its first pose).
 file(GLOB scenario_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
-list(FILTER scenario_files EXCLUDE REGEX "/kettle_heavy\\.yaml$")
 foreach(scenario_file IN LISTS scenario_files)
   get_filename_component(scenario_stem ${scenario_file} NAME_WE)
   add_test(NAME scenario.${scenario_stem}

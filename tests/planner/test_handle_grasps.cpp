@@ -144,8 +144,8 @@ TEST(ScenePivotSetup, PlacesTheKettleAndItsPivotInTheArmBaseFrame) {
       tandem::twin::loadScenario(kSource + "/scenarios/kettle_heavy.yaml", tandem::twin::AssetResolver{});
   const ObjectSpec& object = *scenario.scene.findObject("kettle");
   const auto s = makeScenePivotSetup(scenario.scene, object, kettleGrasps(), GripperGeometry{});
-  // Base at (0.10, 0, 0.74) in the world, unrotated; the kettle at (0.95, 0, 0.741), yawed 90°.
-  EXPECT_TRUE(s.setup.X_base_object.translation().isApprox(Eigen::Vector3d(0.85, 0.0, 0.001), 1e-9))
+  // Base at (0.10, 0, 0.74) in the world, unrotated; the kettle at (0.78, 0, 0.741), yawed 90°.
+  EXPECT_TRUE(s.setup.X_base_object.translation().isApprox(Eigen::Vector3d(0.68, 0.0, 0.001), 1e-9))
       << s.setup.X_base_object.translation().transpose();
   EXPECT_NEAR(s.setup.X_base_object.linear()(1, 0), 1.0, 1e-9);
   EXPECT_TRUE(s.setup.pivot_base.isApprox(s.setup.X_base_object * object.com, 1e-12));
