@@ -1,6 +1,7 @@
 #include "hold_in_space.hpp"
 
 #include "human_maps.hpp"
+#include "stage_text.hpp"
 #include "task_search.hpp"
 
 #include <tandem/planner/alignment.hpp>
@@ -36,18 +37,6 @@ struct HoldPoint {
   double rank;                         // lower is tried first
   double shoulder;                     // m, nearest shoulder to the point
 };
-
-std::string degrees(double rad) {
-  std::ostringstream out;
-  out << std::lround(rad * 180.0 / M_PI) << "°";
-  return out.str();
-}
-
-std::string centimetres(double m) {
-  std::ostringstream out;
-  out << m * 100.0 << " cm";
-  return out.str();
-}
 
 Stage<HoldCandidate> stage(const std::string& name, StageKind kind, const std::string& subject) {
   Stage<HoldCandidate> s;
@@ -100,8 +89,8 @@ class HoldSearch {
       return out;
     };
     pl.when_empty = std::string("finds no point the human ") + (task_.reach ? "sees and reaches" : "sees") +
-                    " at that effort within the robot's reach (" + centimetres(P_.grid_step) + " grid, " +
-                    centimetres(P_.min_distance) + " to " + centimetres(P_.max_distance) + " in front of the eye)";
+                    " at that effort within the robot's reach (" + centimetresText(P_.grid_step) + " grid, " +
+                    centimetresText(P_.min_distance) + " to " + centimetresText(P_.max_distance) + " in front of the eye)";
     t.stages.push_back(pl);
 
     auto po = stage("orientations_PO", StageKind::generator, "hold point of the " + obj);
@@ -116,8 +105,8 @@ class HoldSearch {
     auto align = stage("object_alignment", StageKind::filter, "orientation of the " + obj + " at its hold point");
     align.check = [this](const HoldCandidate& c, std::size_t) -> Rejection {
       const AlignmentAngles a = objectAlignment(ctx_.object, pose(c), frames_.X_W_eye);
-      if (a.front_angle > P_.max_front_angle) return "turns its front more than " + degrees(P_.max_front_angle) + " from the eye";
-      if (a.top_angle > P_.max_top_angle) return "tilts its top more than " + degrees(P_.max_top_angle) + " from the eye's up";
+      if (a.front_angle > P_.max_front_angle) return "turns its front more than " + degreesText(P_.max_front_angle) + " from the eye";
+      if (a.top_angle > P_.max_top_angle) return "tilts its top more than " + degreesText(P_.max_top_angle) + " from the eye's up";
       return keep;
     };
     t.stages.push_back(align);
@@ -137,7 +126,7 @@ class HoldSearch {
       sc.check = [this](const HoldCandidate& c, std::size_t) -> Rejection {
         if (hasHandGraspFromPerson(c)) return keep;
         return "leaves no human hand grasp from the person's side (within " +
-               degrees(task_.max_hand_approach_angle) + ")";
+               degreesText(task_.max_hand_approach_angle) + ")";
       };
       t.stages.push_back(sc);
     }
@@ -146,7 +135,7 @@ class HoldSearch {
     wrist.check = [this](const HoldCandidate& c, std::size_t) -> Rejection {
       const twin::Pose X_W_tool = pose(c) * grasp(c).X_object_tool;
       if (wristAlignment(X_W_tool, frames_.X_W_eye).within({P_.max_wrist_angle, P_.max_wrist_angle})) return keep;
-      return "turns the robot's wrist more than " + degrees(P_.max_wrist_angle) + " from the eye";
+      return "turns the robot's wrist more than " + degreesText(P_.max_wrist_angle) + " from the eye";
     };
     t.stages.push_back(wrist);
 

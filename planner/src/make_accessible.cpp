@@ -13,6 +13,7 @@
 // outermost (nearest the human's shoulder first), so the first feasible plan
 // is the least-effort, least-stretch one.
 #include "human_maps.hpp"
+#include "placement_search.hpp"
 #include "support_places.hpp"
 #include "task_search.hpp"
 #include "tasks.hpp"
@@ -45,11 +46,7 @@ struct AccessCandidate {
   int grasp{-1};
 };
 
-struct Orientation {
-  const StablePlacement* placement;
-  double yaw;            // rad about the vertical
-  double upright_error;  // rad
-};
+using Orientation = PlacementOrientation;
 
 /// A grid point on a support top and what the human's map says of it.
 struct Place {
@@ -64,18 +61,6 @@ struct Place {
 
 double nearestShoulder(const twin::HumanFrames& f, const Eigen::Vector3d& p) {
   return std::min((f.shoulders[0] - p).norm(), (f.shoulders[1] - p).norm());
-}
-
-std::string degrees(double rad) {
-  std::ostringstream out;
-  out << std::lround(rad * 180.0 / M_PI) << "°";
-  return out.str();
-}
-
-std::string centimetres(double m) {
-  std::ostringstream out;
-  out << m * 100.0 << " cm";
-  return out.str();
 }
 
 Stage<AccessCandidate> stage(const std::string& name, StageKind kind) {
@@ -94,7 +79,7 @@ class AccessSearch {
       : ctx_(ctx), P_(ctx.request.make_accessible), world_(ctx.motion.checker.world()),
         human_(twin::humanFrames(ctx.human)), levels_(levelsOf(Ability::reach)),
         X_start_(world_.objectPose(ctx.object.name)), robot_bodies_(world_.robotBodyNames()),
-        tops_(world_.supportTops()) {
+        tops_(world_.supportTops()), checks_(ctx.motion, ctx.knowledge, P_.motion.max_grasps) {
     const int yaw_count = std::max(1, static_cast<int>(std::lround(2 * M_PI / P_.yaw_step)));
     for (const auto& sp : ctx.knowledge.placements) {
       const double err = uprightError(sp, ctx.object.top);
@@ -115,7 +100,7 @@ class AccessSearch {
       return out;
     };
     grid.subject = "search for the " + obj;
-    grid.when_empty = "finds no support top (grid " + centimetres(P_.grid_step) + ")";
+    grid.when_empty = "finds no support top (grid " + centimetresText(P_.grid_step) + ")";
     t.stages.push_back(grid);
 
     Stage<AccessCandidate> pl = stage("places_PL", StageKind::filter);
@@ -156,7 +141,7 @@ class AccessSearch {
     t.stages.push_back(gl);
 
     Stage<AccessCandidate> pick = stage("ik_pick", StageKind::filter);
-    pick.check = [this](const AccessCandidate& c, std::size_t) { return checkPick(c.grasp); };
+    pick.check = [this](const AccessCandidate& c, std::size_t) { return checks_.pick(c.grasp); };
     pick.expensive = true;
     pick.subject = "grasp of the " + obj + " where it stands";
     t.stages.push_back(pick);
@@ -166,13 +151,13 @@ class AccessSearch {
     // segments are found, path_carry when the carry path is too. The call's
     // time is counted in ik_place.
     Stage<AccessCandidate> ik = stage("ik_place", StageKind::filter);
-    ik.check = [this](const AccessCandidate& c, std::size_t) { return placeMemo(c).ik_why; };
+    ik.check = [this](const AccessCandidate& c, std::size_t) { return checks_.placeIk(key(c), c.grasp, pose(c)); };
     ik.expensive = true;
     ik.subject = "grasp of the " + obj + " at a place accessible with '{level}' effort";
     t.stages.push_back(ik);
 
     Stage<AccessCandidate> carry = stage("path_carry", StageKind::filter);
-    carry.check = [this](const AccessCandidate& c, std::size_t) { return placeMemo(c).carry_why; };
+    carry.check = [this](const AccessCandidate& c, std::size_t) { return checks_.carry(key(c), c.grasp, pose(c)); };
     carry.expensive = true;
     carry.subject = "carry of the " + obj + " to a place accessible with '{level}' effort";
     t.stages.push_back(carry);
@@ -187,13 +172,13 @@ class AccessSearch {
     t.stages.push_back(settle);
 
     Stage<AccessCandidate> approach = stage("path_approach", StageKind::filter);
-    approach.check = [this](const AccessCandidate& c, std::size_t) { return checkApproach(c.grasp); };
+    approach.check = [this](const AccessCandidate& c, std::size_t) { return checks_.approach(c.grasp); };
     approach.expensive = true;
     approach.subject = "pick of the " + obj;
     t.stages.push_back(approach);
 
     Stage<AccessCandidate> back = stage("path_return", StageKind::filter);
-    back.check = [this](const AccessCandidate& c, std::size_t) { return checkReturn(c); };
+    back.check = [this](const AccessCandidate& c, std::size_t) { return checks_.back(key(c), pose(c)); };
     back.expensive = true;
     back.subject = "placement of the " + obj + " accessible with '{level}' effort";
     t.stages.push_back(back);
@@ -210,8 +195,8 @@ class AccessSearch {
   }
 
   [[nodiscard]] Plan plan(const AccessCandidate& c, const std::string& level) {
-    const PickMotion& pick = *picks_.at(c.grasp).motion;
-    const PlaceMotion& place = *places_memo_.at(key(c)).motion;
+    const PickMotion& pick = checks_.pickMotion(c.grasp);
+    const PlaceMotion& place = checks_.placeMotion(key(c));
     const Place& p = places_[static_cast<std::size_t>(c.place)];
     const twin::Pose X = pose(c);
     Plan plan;
@@ -235,22 +220,8 @@ class AccessSearch {
   }
 
  private:
-  template <class M>
-  struct Memo {
-    std::optional<M> motion;
-    Rejection why;
-  };
-  struct PlaceMemo {
-    std::optional<PlaceMotion> motion;
-    Rejection ik_why;     // no IK or no Cartesian segment at the placement
-    Rejection carry_why;  // IK found, no carry path
-  };
-  using Key = std::tuple<int, int, int>;
+  using Key = PickPlaceChecks::Key;
   static Key key(const AccessCandidate& c) { return {c.place, c.orientation, c.grasp}; }
-
-  static std::string firstReason(const StageReport& r, const std::string& fallback) {
-    return r.rejections.empty() ? fallback : r.rejections.begin()->first;
-  }
 
   // Every grid point of every support top with the human's map at its
   // centre-of-mass cell; nearest a shoulder first (the arm stretches least),
@@ -298,7 +269,7 @@ class AccessSearch {
 
   Rejection checkUpright(int orientation) const {
     if (orientations_[static_cast<std::size_t>(orientation)].upright_error > P_.max_upright_error) {
-      return "tilts its top more than " + degrees(P_.max_upright_error) + " from upright";
+      return "tilts its top more than " + degreesText(P_.max_upright_error) + " from upright";
     }
     return keep;
   }
@@ -316,18 +287,9 @@ class AccessSearch {
     if (!footprintInside(fp, p.top->polygon, P_.edge_margin)) {
       why = "puts the footprint over the support's edge";
     } else {
-      world_.setObjectPose(ctx_.object.name, pose({place, orientation, -1}));
       // The robot will move away; everything else must stay min_clearance off.
-      std::set<std::string> ignore = robot_bodies_;
-      ignore.insert(p.top->body);
-      ignore.insert("floor");
-      const std::vector<twin::Contact> near = world_.objectContacts(ctx_.object.name, P_.min_clearance, ignore);
-      world_.setObjectPose(ctx_.object.name, X_start_);
-      if (!near.empty()) {
-        const std::string self = twin::objectBody(ctx_.object.name);
-        const std::string& other = near.front().body_a == self ? near.front().body_b : near.front().body_a;
-        why = "is too close to " + other.substr(other.find('/') + 1) + " (under " + centimetres(P_.min_clearance) + ")";
-      }
+      why = clearanceAt(world_, ctx_.object.name, pose({place, orientation, -1}), X_start_, p.top->body, robot_bodies_,
+                        P_.min_clearance);
     }
     return poses_.emplace(k, std::move(why)).first->second;
   }
@@ -356,44 +318,6 @@ class AccessSearch {
 
   // Grasps GL with IK and collision at the pick (Fig. 6 block 2), planned
   // once across the levels; the first max_grasps that succeed, in grasp order.
-  Rejection checkPick(int grasp) {
-    auto it = picks_.find(grasp);
-    if (it == picks_.end()) {
-      Memo<PickMotion> m;
-      if (picked_ >= P_.motion.max_grasps) {
-        m.why = "is beyond max_grasps (" + std::to_string(P_.motion.max_grasps) + " grasps kept)";
-      } else {
-        StageReport scratch;
-        m.motion = planPick(ctx_.motion, ctx_.knowledge.grasps[static_cast<std::size_t>(grasp)], scratch);
-        if (m.motion) {
-          ++picked_;
-        } else {
-          m.why = "has " + firstReason(scratch, "no IK at the grasp");
-        }
-      }
-      it = picks_.emplace(grasp, std::move(m)).first;
-    }
-    return it->second.why;
-  }
-
-  const PlaceMemo& placeMemo(const AccessCandidate& c) {
-    auto it = places_memo_.find(key(c));
-    if (it == places_memo_.end()) {
-      PlaceMemo m;
-      StageReport ik, carry;
-      m.motion = planPlace(ctx_.motion, *picks_.at(c.grasp).motion, pose(c), ik, carry);
-      if (!m.motion) {
-        if (!ik.rejections.empty() || carry.rejections.empty()) {
-          m.ik_why = "has " + firstReason(ik, "no IK at the placement");
-        } else {
-          m.carry_why = "has " + firstReason(carry, "no carry path");
-        }
-      }
-      it = places_memo_.emplace(key(c), std::move(m)).first;
-    }
-    return it->second;
-  }
-
   // The object released at its pose (the robot where the plan starts, every
   // other object where it is), the world stepped until everything rests;
   // memoized per ⟨place, orientation⟩, the world restored after.
@@ -411,37 +335,11 @@ class AccessSearch {
         if (!r.at_rest) {
           why = "does not come to rest when released (physics settle)";
         } else if (d > P_.max_settle_motion) {
-          why = "moves " + centimetres(d) + " when released (physics settle, limit " +
-                centimetres(P_.max_settle_motion) + ")";
+          why = "moves " + centimetresText(d) + " when released (physics settle, limit " +
+                centimetresText(P_.max_settle_motion) + ")";
         }
       }
       it = settles_.emplace(k, std::move(why)).first;
-    }
-    return it->second;
-  }
-
-  Rejection checkApproach(int grasp) {
-    auto it = approach_.find(grasp);
-    if (it == approach_.end()) {
-      StageReport scratch;
-      Rejection why;
-      if (!planApproachPath(ctx_.motion, *picks_.at(grasp).motion, scratch)) {
-        why = "has " + firstReason(scratch, "no path to the pre-grasp");
-      }
-      it = approach_.emplace(grasp, why).first;
-    }
-    return it->second;
-  }
-
-  Rejection checkReturn(const AccessCandidate& c) {
-    auto it = return_.find(key(c));
-    if (it == return_.end()) {
-      StageReport scratch;
-      Rejection why;
-      if (!planReturnPath(ctx_.motion, *places_memo_.at(key(c)).motion, pose(c), scratch)) {
-        why = "has " + firstReason(scratch, "no path back to the start");
-      }
-      it = return_.emplace(key(c), why).first;
     }
     return it->second;
   }
@@ -465,12 +363,8 @@ class AccessSearch {
   std::vector<Place> places_;
   std::map<std::pair<int, int>, Rejection> poses_;
   std::map<std::size_t, LevelCap> caps_;
-  std::map<int, Memo<PickMotion>> picks_;
-  std::size_t picked_{0};
-  std::map<Key, PlaceMemo> places_memo_;
   std::map<std::pair<int, int>, Rejection> settles_;
-  std::map<int, Rejection> approach_;
-  std::map<Key, Rejection> return_;
+  PickPlaceChecks checks_;
 };
 
 }  // namespace

@@ -6,6 +6,7 @@
 // and return paths), each computed once per key so the stages stay pure
 // functions of their candidates (hierarchy_stage.hpp). Private to the planner.
 #include "pick_place_motion.hpp"
+#include "stage_text.hpp"
 
 #include <tandem/planner/hierarchy_stage.hpp>
 #include <tandem/planner/object_knowledge.hpp>
@@ -15,7 +16,6 @@
 #include <map>
 #include <optional>
 #include <set>
-#include <sstream>
 #include <string>
 #include <tuple>
 
@@ -27,23 +27,6 @@ struct PlacementOrientation {
   double yaw;            ///< rad about the vertical
   double upright_error;  ///< rad, top vector vs world up
 };
-
-/// "45°": rad rounded to whole degrees.
-inline std::string degreesText(double rad) {
-  std::ostringstream out;
-  out << std::lround(rad * 180.0 / M_PI) << "°";
-  return out.str();
-}
-
-/// "4 cm": m in centimetres.
-inline std::string centimetresText(double m) {
-  std::ostringstream out;
-  out << m * 100.0 << " cm";
-  return out.str();
-}
-
-/// The name after "kind/" in a body name ("support/box" → "box").
-inline std::string bodyLabel(const std::string& body) { return body.substr(body.find('/') + 1); }
 
 /// Whether `object` at X_W (world) keeps `min_clearance` (m) from every body
 /// but the robot (it moves away), `support_body` and the floor: the object is
@@ -99,15 +82,16 @@ class PickPlaceChecks {
 
   /// IK and collision at the placement X_W_place with the grasp's pick, and the carry path.
   Rejection place(const Key& key, int grasp, const twin::Pose& X_W_place) {
-    auto it = places_.find(key);
-    if (it == places_.end()) {
-      Memo<PlaceMotion> m;
-      StageReport ik, carry;
-      m.motion = planPlace(motion_, *picks_.at(grasp).motion, X_W_place, ik, carry);
-      if (!m.motion) m.why = "has " + firstReason(ik, firstReason(carry, "no placement motion"));
-      it = places_.emplace(key, std::move(m)).first;
-    }
-    return it->second.why;
+    const PlaceMemo& m = placeMemo(key, grasp, X_W_place);
+    return m.ik_why ? m.ik_why : m.carry_why;
+  }
+  /// place()'s two halves, for tasks that report them as two stages: the IK
+  /// and Cartesian segments at the placement, then the carry path.
+  Rejection placeIk(const Key& key, int grasp, const twin::Pose& X_W_place) {
+    return placeMemo(key, grasp, X_W_place).ik_why;
+  }
+  Rejection carry(const Key& key, int grasp, const twin::Pose& X_W_place) {
+    return placeMemo(key, grasp, X_W_place).carry_why;
   }
 
   /// The free-space path from the start to the grasp's pre-grasp.
@@ -149,8 +133,32 @@ class PickPlaceChecks {
     Rejection why;
   };
 
+  struct PlaceMemo {
+    std::optional<PlaceMotion> motion;
+    Rejection ik_why;     // no IK or no Cartesian segment at the placement
+    Rejection carry_why;  // IK found, no carry path
+  };
+
   static std::string firstReason(const StageReport& r, const std::string& fallback) {
     return r.rejections.empty() ? fallback : r.rejections.begin()->first;
+  }
+
+  const PlaceMemo& placeMemo(const Key& key, int grasp, const twin::Pose& X_W_place) {
+    auto it = places_.find(key);
+    if (it == places_.end()) {
+      PlaceMemo m;
+      StageReport ik, carry;
+      m.motion = planPlace(motion_, *picks_.at(grasp).motion, X_W_place, ik, carry);
+      if (!m.motion) {
+        if (!ik.rejections.empty() || carry.rejections.empty()) {
+          m.ik_why = "has " + firstReason(ik, "no IK at the placement");
+        } else {
+          m.carry_why = "has " + firstReason(carry, "no carry path");
+        }
+      }
+      it = places_.emplace(key, std::move(m)).first;
+    }
+    return it->second;
   }
 
   MotionContext& motion_;
@@ -158,7 +166,7 @@ class PickPlaceChecks {
   std::size_t max_grasps_;
   std::map<int, Memo<PickMotion>> picks_;
   std::size_t picked_{0};
-  std::map<Key, Memo<PlaceMotion>> places_;
+  std::map<Key, PlaceMemo> places_;
   std::map<int, Rejection> approach_;
   std::map<Key, Rejection> return_;
 };
