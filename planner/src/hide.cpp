@@ -57,13 +57,6 @@ struct TopPlace {
   Eigen::Vector2d xy;  // world, m
 };
 
-Stage<HideCandidate> stage(const std::string& name, StageKind kind) {
-  Stage<HideCandidate> s;
-  s.name = name;
-  s.kind = kind;
-  return s;
-}
-
 /// The see level stored for a place, as the map's byte: an EffortLevel value or kNever.
 std::uint8_t seeByte(const std::optional<EffortLevel>& level) {
   return level ? static_cast<std::uint8_t>(*level) : MightabilityMap::kNever;
@@ -134,7 +127,7 @@ class HideSearch {
     t.levels = {std::string(effortName(Ability::see, P_.effort))};
     t.relax_order = {"upright"};
 
-    Stage<HideCandidate> po = stage("orientations_PO", StageKind::generator);
+    Stage<HideCandidate> po = namedStage<HideCandidate>("orientations_PO", StageKind::generator);
     po.expand = [this](const HideCandidate& parent, std::size_t) {
       std::vector<HideCandidate> out;
       for (std::size_t k = 0; k < orientations_.size(); ++k) out.push_back({static_cast<int>(k), parent.place, parent.grasp});
@@ -144,7 +137,7 @@ class HideSearch {
     po.when_empty = "finds no stable placement of the object";
     t.stages.push_back(po);
 
-    Stage<HideCandidate> up = stage("upright", StageKind::filter);
+    Stage<HideCandidate> up = namedStage<HideCandidate>("upright", StageKind::filter);
     up.check = [this](const HideCandidate& c, std::size_t) -> Rejection {
       if (orientation(c).upright_error > P_.max_upright_error) {
         return "tilts its top more than " + degreesText(P_.max_upright_error) + " from upright";
@@ -155,7 +148,7 @@ class HideSearch {
     up.subject = "orientation of the " + obj;
     t.stages.push_back(up);
 
-    Stage<HideCandidate> pl = stage("places_PL", StageKind::generator);
+    Stage<HideCandidate> pl = namedStage<HideCandidate>("places_PL", StageKind::generator);
     pl.expand = [this](const HideCandidate& parent, std::size_t) {
       std::vector<HideCandidate> out;
       for (const int k : order_[placementIndex(parent)]) out.push_back({parent.orientation, k, parent.grasp});
@@ -166,7 +159,7 @@ class HideSearch {
                     centimetresText(P_.edge_margin) + ")";
     t.stages.push_back(pl);
 
-    Stage<HideCandidate> hidden = stage("unseen_PL", StageKind::filter);
+    Stage<HideCandidate> hidden = namedStage<HideCandidate>("unseen_PL", StageKind::filter);
     hidden.check = [this, human](const HideCandidate& c, std::size_t) -> Rejection {
       if (unseen(c)) return keep;
       const std::uint8_t see = see_[placementIndex(c)][static_cast<std::size_t>(c.place)];
@@ -175,12 +168,12 @@ class HideSearch {
     hidden.subject = "place on " + supports;
     t.stages.push_back(hidden);
 
-    Stage<HideCandidate> poses = stage("placement_poses", StageKind::filter);
+    Stage<HideCandidate> poses = namedStage<HideCandidate>("placement_poses", StageKind::filter);
     poses.check = [this](const HideCandidate& c, std::size_t) { return checkPose(c); };
     poses.subject = "place hidden from " + human + " at effort {level}";
     t.stages.push_back(poses);
 
-    Stage<HideCandidate> render = stage("visibility_render", StageKind::filter);
+    Stage<HideCandidate> render = namedStage<HideCandidate>("visibility_render", StageKind::filter);
     render.check = [this, human](const HideCandidate& c, std::size_t) -> Rejection {
       if (visibility(c).visible_fraction <= P_.max_visible_fraction) return keep;
       return "shows more than " + fraction(P_.max_visible_fraction) + " of the object to " + human + "'s eye";
@@ -189,37 +182,22 @@ class HideSearch {
     render.subject = "placement pose of the " + obj + " the map hides from " + human;
     t.stages.push_back(render);
 
-    Stage<HideCandidate> gl = stage("grasps_GL", StageKind::generator);
-    gl.expand = [this](const HideCandidate& parent, std::size_t) {
-      std::vector<HideCandidate> out;
-      for (std::size_t k = 0; k < ctx_.knowledge.grasps.size(); ++k) {
-        out.push_back({parent.orientation, parent.place, static_cast<int>(k)});
-      }
-      return out;
-    };
-    gl.subject = "hidden placement pose of the " + obj;
-    gl.when_empty = "has no gripper grasp of the object";
-    t.stages.push_back(gl);
+    t.stages.push_back(graspsStage<HideCandidate>(ctx_.knowledge, "hidden placement pose of the " + obj));
+    t.stages.push_back(pickStage<HideCandidate>(checks_, obj));
 
-    Stage<HideCandidate> pick = stage("ik_pick", StageKind::filter);
-    pick.check = [this](const HideCandidate& c, std::size_t) { return checks_.pick(c.grasp); };
-    pick.expensive = true;
-    pick.subject = "grasp of the " + obj + " where it stands";
-    t.stages.push_back(pick);
-
-    Stage<HideCandidate> ik = stage("ik_place", StageKind::filter);
+    Stage<HideCandidate> ik = namedStage<HideCandidate>("ik_place", StageKind::filter);
     ik.check = [this](const HideCandidate& c, std::size_t) { return checks_.place(key(c), c.grasp, pose(c)); };
     ik.expensive = true;
     ik.subject = "grasp of the " + obj + " at a hidden placement";
     t.stages.push_back(ik);
 
-    Stage<HideCandidate> approach = stage("path_approach", StageKind::filter);
+    Stage<HideCandidate> approach = namedStage<HideCandidate>("path_approach", StageKind::filter);
     approach.check = [this](const HideCandidate& c, std::size_t) { return checks_.approach(c.grasp); };
     approach.expensive = true;
     approach.subject = "pick of the " + obj;
     t.stages.push_back(approach);
 
-    Stage<HideCandidate> back = stage("path_return", StageKind::filter);
+    Stage<HideCandidate> back = namedStage<HideCandidate>("path_return", StageKind::filter);
     back.check = [this](const HideCandidate& c, std::size_t) { return checks_.back(key(c), pose(c)); };
     back.expensive = true;
     back.subject = "hidden placement of the " + obj;

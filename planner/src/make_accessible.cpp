@@ -63,13 +63,6 @@ double nearestShoulder(const twin::HumanFrames& f, const Eigen::Vector3d& p) {
   return std::min((f.shoulders[0] - p).norm(), (f.shoulders[1] - p).norm());
 }
 
-Stage<AccessCandidate> stage(const std::string& name, StageKind kind) {
-  Stage<AccessCandidate> s;
-  s.name = name;
-  s.kind = kind;
-  return s;
-}
-
 /// The search state the stages share: the fixed candidate sets and the
 /// memoized results of the checks (each computed once per key, so the stages
 /// stay functions of their arguments, as the Stage contract asks).
@@ -93,7 +86,7 @@ class AccessSearch {
     Task<AccessCandidate> t;
     for (const EffortLevel l : levels_) t.levels.emplace_back(effortName(Ability::reach, l));
 
-    Stage<AccessCandidate> grid = stage("support_grid", StageKind::generator);
+    Stage<AccessCandidate> grid = namedStage<AccessCandidate>("support_grid", StageKind::generator);
     grid.expand = [this](const AccessCandidate& parent, std::size_t) {
       std::vector<AccessCandidate> out;
       for (std::size_t k = 0; k < places_.size(); ++k) out.push_back({static_cast<int>(k), parent.orientation, parent.grasp});
@@ -103,12 +96,12 @@ class AccessSearch {
     grid.when_empty = "finds no support top (grid " + centimetresText(P_.grid_step) + ")";
     t.stages.push_back(grid);
 
-    Stage<AccessCandidate> pl = stage("places_PL", StageKind::filter);
+    Stage<AccessCandidate> pl = namedStage<AccessCandidate>("places_PL", StageKind::filter);
     pl.check = [this](const AccessCandidate& c, std::size_t level) { return checkLevel(c.place, level); };
     pl.subject = "place on a support top at effort '{level}'";
     t.stages.push_back(pl);
 
-    Stage<AccessCandidate> po = stage("orientations_PO", StageKind::generator);
+    Stage<AccessCandidate> po = namedStage<AccessCandidate>("orientations_PO", StageKind::generator);
     po.expand = [this](const AccessCandidate& parent, std::size_t) {
       std::vector<AccessCandidate> out;
       for (std::size_t k = 0; k < orientations_.size(); ++k) out.push_back({parent.place, static_cast<int>(k), parent.grasp});
@@ -118,45 +111,30 @@ class AccessSearch {
     po.when_empty = "finds no stable placement of the object";
     t.stages.push_back(po);
 
-    Stage<AccessCandidate> up = stage("upright", StageKind::filter);
+    Stage<AccessCandidate> up = namedStage<AccessCandidate>("upright", StageKind::filter);
     up.check = [this](const AccessCandidate& c, std::size_t) { return checkUpright(c.orientation); };
     up.subject = "orientation of the " + obj + " at a place accessible with '{level}' effort";
     t.stages.push_back(up);
 
-    Stage<AccessCandidate> poses = stage("placement_poses", StageKind::filter);
+    Stage<AccessCandidate> poses = namedStage<AccessCandidate>("placement_poses", StageKind::filter);
     poses.check = [this](const AccessCandidate& c, std::size_t level) { return checkPose(c, level); };
     poses.subject = "upright pose of the " + obj + " at a place accessible with '{level}' effort";
     t.stages.push_back(poses);
 
-    Stage<AccessCandidate> gl = stage("grasps_GL", StageKind::generator);
-    gl.expand = [this](const AccessCandidate& parent, std::size_t) {
-      std::vector<AccessCandidate> out;
-      for (std::size_t k = 0; k < ctx_.knowledge.grasps.size(); ++k) {
-        out.push_back({parent.place, parent.orientation, static_cast<int>(k)});
-      }
-      return out;
-    };
-    gl.subject = "placement pose of the " + obj;
-    gl.when_empty = "has no gripper grasp of the object";
-    t.stages.push_back(gl);
-
-    Stage<AccessCandidate> pick = stage("ik_pick", StageKind::filter);
-    pick.check = [this](const AccessCandidate& c, std::size_t) { return checks_.pick(c.grasp); };
-    pick.expensive = true;
-    pick.subject = "grasp of the " + obj + " where it stands";
-    t.stages.push_back(pick);
+    t.stages.push_back(graspsStage<AccessCandidate>(ctx_.knowledge, "placement pose of the " + obj));
+    t.stages.push_back(pickStage<AccessCandidate>(checks_, obj));
 
     // ik_place and path_carry share one planPlace call per candidate
     // (memoized): ik_place passes when the placement's IK and Cartesian
     // segments are found, path_carry when the carry path is too. The call's
     // time is counted in ik_place.
-    Stage<AccessCandidate> ik = stage("ik_place", StageKind::filter);
+    Stage<AccessCandidate> ik = namedStage<AccessCandidate>("ik_place", StageKind::filter);
     ik.check = [this](const AccessCandidate& c, std::size_t) { return checks_.placeIk(key(c), c.grasp, pose(c)); };
     ik.expensive = true;
     ik.subject = "grasp of the " + obj + " at a place accessible with '{level}' effort";
     t.stages.push_back(ik);
 
-    Stage<AccessCandidate> carry = stage("path_carry", StageKind::filter);
+    Stage<AccessCandidate> carry = namedStage<AccessCandidate>("path_carry", StageKind::filter);
     carry.check = [this](const AccessCandidate& c, std::size_t) { return checks_.carry(key(c), c.grasp, pose(c)); };
     carry.expensive = true;
     carry.subject = "carry of the " + obj + " to a place accessible with '{level}' effort";
@@ -165,19 +143,19 @@ class AccessSearch {
     // Physics (Pandey et al. 2012, §IV: the placement "verified by
     // physics"): released at its pose, the object must come to rest within
     // max_settle_motion. After the IK, before the remaining paths (Fig. 6).
-    Stage<AccessCandidate> settle = stage("settle", StageKind::filter);
+    Stage<AccessCandidate> settle = namedStage<AccessCandidate>("settle", StageKind::filter);
     settle.check = [this](const AccessCandidate& c, std::size_t) { return checkSettle(c); };
     settle.expensive = true;
     settle.subject = "placement of the " + obj + " accessible with '{level}' effort";
     t.stages.push_back(settle);
 
-    Stage<AccessCandidate> approach = stage("path_approach", StageKind::filter);
+    Stage<AccessCandidate> approach = namedStage<AccessCandidate>("path_approach", StageKind::filter);
     approach.check = [this](const AccessCandidate& c, std::size_t) { return checks_.approach(c.grasp); };
     approach.expensive = true;
     approach.subject = "pick of the " + obj;
     t.stages.push_back(approach);
 
-    Stage<AccessCandidate> back = stage("path_return", StageKind::filter);
+    Stage<AccessCandidate> back = namedStage<AccessCandidate>("path_return", StageKind::filter);
     back.check = [this](const AccessCandidate& c, std::size_t) { return checks_.back(key(c), pose(c)); };
     back.expensive = true;
     back.subject = "placement of the " + obj + " accessible with '{level}' effort";

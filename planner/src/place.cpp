@@ -29,13 +29,6 @@ struct PlaceCandidate {
 
 using Orientation = PlacementOrientation;
 
-Stage<PlaceCandidate> stage(const std::string& name, StageKind kind) {
-  Stage<PlaceCandidate> s;
-  s.name = name;
-  s.kind = kind;
-  return s;
-}
-
 bool insideRegion(const PlaceParams& P, const Eigen::Vector2d& p) {
   return p.x() >= P.region_min_x && p.x() <= P.region_max_x && p.y() >= P.region_min_y && p.y() <= P.region_max_y;
 }
@@ -79,7 +72,7 @@ class PlaceSearch {
     t.levels = {"none"};
     if (P_.relax_upright) t.relax_order = {"upright"};
 
-    Stage<PlaceCandidate> po = stage("orientations_PO", StageKind::generator);
+    Stage<PlaceCandidate> po = namedStage<PlaceCandidate>("orientations_PO", StageKind::generator);
     po.expand = [this](const PlaceCandidate& parent, std::size_t) {
       std::vector<PlaceCandidate> out;
       for (std::size_t k = 0; k < orientations_.size(); ++k) out.push_back({static_cast<int>(k), parent.place, parent.grasp});
@@ -89,7 +82,7 @@ class PlaceSearch {
     po.when_empty = "finds no stable placement of the object";
     t.stages.push_back(po);
 
-    Stage<PlaceCandidate> up = stage("upright", StageKind::filter);
+    Stage<PlaceCandidate> up = namedStage<PlaceCandidate>("upright", StageKind::filter);
     up.check = [this](const PlaceCandidate& c, std::size_t) -> Rejection {
       if (orientations_[static_cast<std::size_t>(c.orientation)].upright_error > P_.max_upright_error) {
         return "tilts its top more than " + degreesText(P_.max_upright_error) + " from upright";
@@ -100,7 +93,7 @@ class PlaceSearch {
     up.subject = "orientation of the " + obj;
     t.stages.push_back(up);
 
-    Stage<PlaceCandidate> pl = stage("places_PL", StageKind::generator);
+    Stage<PlaceCandidate> pl = namedStage<PlaceCandidate>("places_PL", StageKind::generator);
     pl.expand = [this](const PlaceCandidate& parent, std::size_t) {
       std::vector<PlaceCandidate> out;
       for (std::size_t k = 0; k < places_.size(); ++k) out.push_back({parent.orientation, static_cast<int>(k), parent.grasp});
@@ -111,42 +104,27 @@ class PlaceSearch {
                     " (grid " + centimetresText(P_.grid_step) + ", edge margin " + centimetresText(P_.edge_margin) + ")";
     t.stages.push_back(pl);
 
-    Stage<PlaceCandidate> poses = stage("placement_poses", StageKind::filter);
+    Stage<PlaceCandidate> poses = namedStage<PlaceCandidate>("placement_poses", StageKind::filter);
     poses.check = [this](const PlaceCandidate& c, std::size_t) { return checkPose(c); };
     poses.subject = "place on " + support;
     t.stages.push_back(poses);
 
-    Stage<PlaceCandidate> gl = stage("grasps_GL", StageKind::generator);
-    gl.expand = [this](const PlaceCandidate& parent, std::size_t) {
-      std::vector<PlaceCandidate> out;
-      for (std::size_t k = 0; k < ctx_.knowledge.grasps.size(); ++k) {
-        out.push_back({parent.orientation, parent.place, static_cast<int>(k)});
-      }
-      return out;
-    };
-    gl.subject = "placement pose of the " + obj;
-    gl.when_empty = "has no gripper grasp of the object";
-    t.stages.push_back(gl);
+    t.stages.push_back(graspsStage<PlaceCandidate>(ctx_.knowledge, "placement pose of the " + obj));
+    t.stages.push_back(pickStage<PlaceCandidate>(checks_, obj));
 
-    Stage<PlaceCandidate> pick = stage("ik_pick", StageKind::filter);
-    pick.check = [this](const PlaceCandidate& c, std::size_t) { return checkPick(c.grasp); };
-    pick.expensive = true;
-    pick.subject = "grasp of the " + obj + " where it stands";
-    t.stages.push_back(pick);
-
-    Stage<PlaceCandidate> ik = stage("ik_place", StageKind::filter);
+    Stage<PlaceCandidate> ik = namedStage<PlaceCandidate>("ik_place", StageKind::filter);
     ik.check = [this](const PlaceCandidate& c, std::size_t) { return checkPlace(c); };
     ik.expensive = true;
     ik.subject = "grasp of the " + obj + " at its placement on " + support;
     t.stages.push_back(ik);
 
-    Stage<PlaceCandidate> approach = stage("path_approach", StageKind::filter);
+    Stage<PlaceCandidate> approach = namedStage<PlaceCandidate>("path_approach", StageKind::filter);
     approach.check = [this](const PlaceCandidate& c, std::size_t) { return checkApproach(c.grasp); };
     approach.expensive = true;
     approach.subject = "pick of the " + obj;
     t.stages.push_back(approach);
 
-    Stage<PlaceCandidate> back = stage("path_return", StageKind::filter);
+    Stage<PlaceCandidate> back = namedStage<PlaceCandidate>("path_return", StageKind::filter);
     back.check = [this](const PlaceCandidate& c, std::size_t) { return checkReturn(c); };
     back.expensive = true;
     back.subject = "placement of the " + obj + " on " + support;
@@ -195,7 +173,6 @@ class PlaceSearch {
     return clearanceAt(world_, ctx_.object.name, pose(c), X_start_, top_.body, robot_bodies_, P_.min_clearance);
   }
 
-  Rejection checkPick(int grasp) { return checks_.pick(grasp); }
   Rejection checkPlace(const PlaceCandidate& c) { return checks_.place(key(c), c.grasp, pose(c)); }
   Rejection checkApproach(int grasp) { return checks_.approach(grasp); }
   Rejection checkReturn(const PlaceCandidate& c) { return checks_.back(key(c), pose(c)); }

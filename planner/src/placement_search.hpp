@@ -28,6 +28,32 @@ struct PlacementOrientation {
   double upright_error;  ///< rad, top vector vs world up
 };
 
+/// A stage with its name and kind, the rest to be filled in.
+template <class C>
+Stage<C> namedStage(const std::string& name, StageKind kind) {
+  Stage<C> s;
+  s.name = name;
+  s.kind = kind;
+  return s;
+}
+
+/// grasps_GL: each parent once per gripper grasp of the object, in
+/// knowledge.grasps order (C::grasp set to the index). `subject` names the
+/// parents for the failure sentence.
+template <class C>
+Stage<C> graspsStage(const ObjectKnowledge& knowledge, const std::string& subject) {
+  Stage<C> gl = namedStage<C>("grasps_GL", StageKind::generator);
+  const std::size_t count = knowledge.grasps.size();
+  gl.expand = [count](const C& parent, std::size_t) {
+    std::vector<C> out(count, parent);
+    for (std::size_t k = 0; k < count; ++k) out[k].grasp = static_cast<int>(k);
+    return out;
+  };
+  gl.subject = subject;
+  gl.when_empty = "has no gripper grasp of the object";
+  return gl;
+}
+
 /// Whether `object` at X_W (world) keeps `min_clearance` (m) from every body
 /// but the robot (it moves away), `support_body` and the floor: the object is
 /// put there and back to X_W_start. Rejection: "is too close to <body> (under N cm)".
@@ -170,5 +196,16 @@ class PickPlaceChecks {
   std::map<int, Rejection> approach_;
   std::map<Key, Rejection> return_;
 };
+
+/// ik_pick: IK and collision at C::grasp where `object` stands (expensive,
+/// memoized in `checks`, which must outlive the stage).
+template <class C>
+Stage<C> pickStage(PickPlaceChecks& checks, const std::string& object) {
+  Stage<C> pick = namedStage<C>("ik_pick", StageKind::filter);
+  pick.check = [&checks](const C& c, std::size_t) { return checks.pick(c.grasp); };
+  pick.expensive = true;
+  pick.subject = "grasp of the " + object + " where it stands";
+  return pick;
+}
 
 }  // namespace tandem::planner::detail
