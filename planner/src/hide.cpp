@@ -127,26 +127,9 @@ class HideSearch {
     t.levels = {std::string(effortName(Ability::see, P_.effort))};
     t.relax_order = {"upright"};
 
-    Stage<HideCandidate> po = namedStage<HideCandidate>("orientations_PO", StageKind::generator);
-    po.expand = [this](const HideCandidate& parent, std::size_t) {
-      std::vector<HideCandidate> out;
-      for (std::size_t k = 0; k < orientations_.size(); ++k) out.push_back({static_cast<int>(k), parent.place, parent.grasp});
-      return out;
-    };
-    po.subject = "search for the " + obj;
-    po.when_empty = "finds no stable placement of the object";
-    t.stages.push_back(po);
-
-    Stage<HideCandidate> up = namedStage<HideCandidate>("upright", StageKind::filter);
-    up.check = [this](const HideCandidate& c, std::size_t) -> Rejection {
-      if (orientation(c).upright_error > P_.max_upright_error) {
-        return "tilts its top more than " + degreesText(P_.max_upright_error) + " from upright";
-      }
-      return keep;
-    };
-    up.relaxable = "upright";
-    up.subject = "orientation of the " + obj;
-    t.stages.push_back(up);
+    t.stages.push_back(orientationsStage<HideCandidate>(orientations_.size(), "search for the " + obj));
+    t.stages.push_back(
+        uprightStage<HideCandidate>(orientations_, P_.max_upright_error, "upright", "orientation of the " + obj));
 
     Stage<HideCandidate> pl = namedStage<HideCandidate>("places_PL", StageKind::generator);
     pl.expand = [this](const HideCandidate& parent, std::size_t) {

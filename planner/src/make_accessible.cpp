@@ -101,20 +101,10 @@ class AccessSearch {
     pl.subject = "place on a support top at effort '{level}'";
     t.stages.push_back(pl);
 
-    Stage<AccessCandidate> po = namedStage<AccessCandidate>("orientations_PO", StageKind::generator);
-    po.expand = [this](const AccessCandidate& parent, std::size_t) {
-      std::vector<AccessCandidate> out;
-      for (std::size_t k = 0; k < orientations_.size(); ++k) out.push_back({parent.place, static_cast<int>(k), parent.grasp});
-      return out;
-    };
-    po.subject = "place accessible with '{level}' effort";
-    po.when_empty = "finds no stable placement of the object";
-    t.stages.push_back(po);
-
-    Stage<AccessCandidate> up = namedStage<AccessCandidate>("upright", StageKind::filter);
-    up.check = [this](const AccessCandidate& c, std::size_t) { return checkUpright(c.orientation); };
-    up.subject = "orientation of the " + obj + " at a place accessible with '{level}' effort";
-    t.stages.push_back(up);
+    const std::string accessible = " accessible with '{level}' effort";
+    t.stages.push_back(orientationsStage<AccessCandidate>(orientations_.size(), "place" + accessible));
+    t.stages.push_back(uprightStage<AccessCandidate>(orientations_, P_.max_upright_error, "",
+                                                     "orientation of the " + obj + " at a place" + accessible));
 
     Stage<AccessCandidate> poses = namedStage<AccessCandidate>("placement_poses", StageKind::filter);
     poses.check = [this](const AccessCandidate& c, std::size_t level) { return checkPose(c, level); };
@@ -246,10 +236,7 @@ class AccessSearch {
   }
 
   Rejection checkUpright(int orientation) const {
-    if (orientations_[static_cast<std::size_t>(orientation)].upright_error > P_.max_upright_error) {
-      return "tilts its top more than " + degreesText(P_.max_upright_error) + " from upright";
-    }
-    return keep;
+    return uprightRejection(orientations_[static_cast<std::size_t>(orientation)], P_.max_upright_error);
   }
 
   // Footprint on the top and clearance from every other body, memoized per

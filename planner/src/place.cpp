@@ -72,26 +72,9 @@ class PlaceSearch {
     t.levels = {"none"};
     if (P_.relax_upright) t.relax_order = {"upright"};
 
-    Stage<PlaceCandidate> po = namedStage<PlaceCandidate>("orientations_PO", StageKind::generator);
-    po.expand = [this](const PlaceCandidate& parent, std::size_t) {
-      std::vector<PlaceCandidate> out;
-      for (std::size_t k = 0; k < orientations_.size(); ++k) out.push_back({static_cast<int>(k), parent.place, parent.grasp});
-      return out;
-    };
-    po.subject = "search for the " + obj;
-    po.when_empty = "finds no stable placement of the object";
-    t.stages.push_back(po);
-
-    Stage<PlaceCandidate> up = namedStage<PlaceCandidate>("upright", StageKind::filter);
-    up.check = [this](const PlaceCandidate& c, std::size_t) -> Rejection {
-      if (orientations_[static_cast<std::size_t>(c.orientation)].upright_error > P_.max_upright_error) {
-        return "tilts its top more than " + degreesText(P_.max_upright_error) + " from upright";
-      }
-      return keep;
-    };
-    up.relaxable = P_.relax_upright ? "upright" : "";
-    up.subject = "orientation of the " + obj;
-    t.stages.push_back(up);
+    t.stages.push_back(orientationsStage<PlaceCandidate>(orientations_.size(), "search for the " + obj));
+    t.stages.push_back(uprightStage<PlaceCandidate>(orientations_, P_.max_upright_error,
+                                                    P_.relax_upright ? "upright" : "", "orientation of the " + obj));
 
     Stage<PlaceCandidate> pl = namedStage<PlaceCandidate>("places_PL", StageKind::generator);
     pl.expand = [this](const PlaceCandidate& parent, std::size_t) {

@@ -37,6 +37,41 @@ Stage<C> namedStage(const std::string& name, StageKind kind) {
   return s;
 }
 
+/// The upright test: keep `o` when its top tilts at most max_error (rad) from up.
+inline Rejection uprightRejection(const PlacementOrientation& o, double max_error) {
+  if (o.upright_error <= max_error) return keep;
+  return "tilts its top more than " + degreesText(max_error) + " from upright";
+}
+
+/// orientations_PO: each parent once per orientation, 0..count-1 in order
+/// (C::orientation set to the index). `subject` names the parents.
+template <class C>
+Stage<C> orientationsStage(std::size_t count, const std::string& subject) {
+  Stage<C> po = namedStage<C>("orientations_PO", StageKind::generator);
+  po.expand = [count](const C& parent, std::size_t) {
+    std::vector<C> out(count, parent);
+    for (std::size_t k = 0; k < count; ++k) out[k].orientation = static_cast<int>(k);
+    return out;
+  };
+  po.subject = subject;
+  po.when_empty = "finds no stable placement of the object";
+  return po;
+}
+
+/// upright: uprightRejection of C::orientation in `orientations` (which must
+/// outlive the stage); relaxable under `relaxable` ("" = never).
+template <class C>
+Stage<C> uprightStage(const std::vector<PlacementOrientation>& orientations, double max_error,
+                      const std::string& relaxable, const std::string& subject) {
+  Stage<C> up = namedStage<C>("upright", StageKind::filter);
+  up.check = [&orientations, max_error](const C& c, std::size_t) {
+    return uprightRejection(orientations[static_cast<std::size_t>(c.orientation)], max_error);
+  };
+  up.relaxable = relaxable;
+  up.subject = subject;
+  return up;
+}
+
 /// grasps_GL: each parent once per gripper grasp of the object, in
 /// knowledge.grasps order (C::grasp set to the index). `subject` names the
 /// parents for the failure sentence.
