@@ -174,11 +174,7 @@ class HideSearch {
     ik.subject = "grasp of the " + obj + " at a hidden placement";
     t.stages.push_back(ik);
 
-    Stage<HideCandidate> approach = namedStage<HideCandidate>("path_approach", StageKind::filter);
-    approach.check = [this](const HideCandidate& c, std::size_t) { return checks_.approach(c.grasp); };
-    approach.expensive = true;
-    approach.subject = "pick of the " + obj;
-    t.stages.push_back(approach);
+    t.stages.push_back(approachStage<HideCandidate>(checks_, obj));
 
     Stage<HideCandidate> back = namedStage<HideCandidate>("path_return", StageKind::filter);
     back.check = [this](const HideCandidate& c, std::size_t) { return checks_.back(key(c), pose(c)); };
@@ -198,19 +194,8 @@ class HideSearch {
   }
 
   [[nodiscard]] Plan plan(const HideCandidate& c) {
-    const PickMotion& pick = checks_.pickMotion(c.grasp);
-    const PlaceMotion& place = checks_.placeMotion(key(c));
-    Plan plan;
-    plan.task = "hide";
-    plan.object = ctx_.object.name;
-    plan.support = tops_[places_[static_cast<std::size_t>(c.place)].top].body;
-    plan.X_object_tool = pick.grasp->X_object_tool;
-    plan.grasp_width = pick.grasp->width;
-    plan.X_W_place = pose(c);
-    plan.q_grasp = pick.q_grasp;
-    plan.q_place = place.q_place;
-    plan.actions = buildActions(ctx_.motion, pick, place);
-    plan.upright_error = orientation(c).upright_error;
+    Plan plan = pickPlacePlan("hide", ctx_.motion, tops_[places_[static_cast<std::size_t>(c.place)].top].body, pose(c),
+                              orientation(c), checks_.pickMotion(c.grasp), checks_.placeMotion(key(c)));
     const std::uint8_t see = see_[placementIndex(c)][static_cast<std::size_t>(c.place)];
     if (see != MightabilityMap::kNever) plan.effort_see = effortName(Ability::see, static_cast<EffortLevel>(see));
     const VisibilityScore& vs = visibility(c);

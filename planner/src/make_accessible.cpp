@@ -139,11 +139,7 @@ class AccessSearch {
     settle.subject = "placement of the " + obj + " accessible with '{level}' effort";
     t.stages.push_back(settle);
 
-    Stage<AccessCandidate> approach = namedStage<AccessCandidate>("path_approach", StageKind::filter);
-    approach.check = [this](const AccessCandidate& c, std::size_t) { return checks_.approach(c.grasp); };
-    approach.expensive = true;
-    approach.subject = "pick of the " + obj;
-    t.stages.push_back(approach);
+    t.stages.push_back(approachStage<AccessCandidate>(checks_, obj));
 
     Stage<AccessCandidate> back = namedStage<AccessCandidate>("path_return", StageKind::filter);
     back.check = [this](const AccessCandidate& c, std::size_t) { return checks_.back(key(c), pose(c)); };
@@ -163,27 +159,15 @@ class AccessSearch {
   }
 
   [[nodiscard]] Plan plan(const AccessCandidate& c, const std::string& level) {
-    const PickMotion& pick = checks_.pickMotion(c.grasp);
-    const PlaceMotion& place = checks_.placeMotion(key(c));
     const Place& p = places_[static_cast<std::size_t>(c.place)];
     const twin::Pose X = pose(c);
-    Plan plan;
-    plan.task = "make_accessible";
-    plan.object = ctx_.object.name;
-    plan.support = p.top->body;
-    plan.X_object_tool = pick.grasp->X_object_tool;
-    plan.grasp_width = pick.grasp->width;
-    plan.grasp_index = static_cast<std::size_t>(c.grasp);
-    plan.grasp_center_offset = (pick.grasp->X_object_tool.translation() - ctx_.object.com).norm();
-    plan.X_W_place = X;
-    plan.q_grasp = pick.q_grasp;
-    plan.q_place = place.q_place;
-    plan.actions = buildActions(ctx_.motion, pick, place);
+    Plan plan = pickPlacePlan("make_accessible", ctx_.motion, p.top->body, X,
+                              orientations_[static_cast<std::size_t>(c.orientation)], checks_.pickMotion(c.grasp),
+                              checks_.placeMotion(key(c)));
     plan.effort = level;
     plan.effort_see = effortName(Ability::see, p.see);
     plan.effort_reach = effortName(Ability::reach, p.reach_level);
     plan.reach_distance = nearestShoulder(human_, X * ctx_.object.com);
-    plan.upright_error = orientations_[static_cast<std::size_t>(c.orientation)].upright_error;
     return plan;
   }
 

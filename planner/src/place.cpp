@@ -101,11 +101,7 @@ class PlaceSearch {
     ik.subject = "grasp of the " + obj + " at its placement on " + support;
     t.stages.push_back(ik);
 
-    Stage<PlaceCandidate> approach = namedStage<PlaceCandidate>("path_approach", StageKind::filter);
-    approach.check = [this](const PlaceCandidate& c, std::size_t) { return checkApproach(c.grasp); };
-    approach.expensive = true;
-    approach.subject = "pick of the " + obj;
-    t.stages.push_back(approach);
+    t.stages.push_back(approachStage<PlaceCandidate>(checks_, obj));
 
     Stage<PlaceCandidate> back = namedStage<PlaceCandidate>("path_return", StageKind::filter);
     back.check = [this](const PlaceCandidate& c, std::size_t) { return checkReturn(c); };
@@ -125,20 +121,9 @@ class PlaceSearch {
   }
 
   [[nodiscard]] Plan plan(const PlaceCandidate& c) {
-    const PickMotion& pick = checks_.pickMotion(c.grasp);
-    const PlaceMotion& place = checks_.placeMotion(key(c));
-    Plan plan;
-    plan.task = "place";
-    plan.object = ctx_.object.name;
-    plan.support = top_.body;
-    plan.X_object_tool = pick.grasp->X_object_tool;
-    plan.grasp_width = pick.grasp->width;
-    plan.X_W_place = pose(c);
-    plan.q_grasp = pick.q_grasp;
-    plan.q_place = place.q_place;
-    plan.actions = buildActions(ctx_.motion, pick, place);
-    plan.upright_error = orientations_[static_cast<std::size_t>(c.orientation)].upright_error;
-    return plan;
+    const Orientation& o = orientations_[static_cast<std::size_t>(c.orientation)];
+    return pickPlacePlan("place", ctx_.motion, top_.body, pose(c), o, checks_.pickMotion(c.grasp),
+                         checks_.placeMotion(key(c)));
   }
 
  private:
@@ -157,7 +142,6 @@ class PlaceSearch {
   }
 
   Rejection checkPlace(const PlaceCandidate& c) { return checks_.place(key(c), c.grasp, pose(c)); }
-  Rejection checkApproach(int grasp) { return checks_.approach(grasp); }
   Rejection checkReturn(const PlaceCandidate& c) { return checks_.back(key(c), pose(c)); }
 
   PlaceContext& ctx_;

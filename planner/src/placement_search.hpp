@@ -243,4 +243,37 @@ Stage<C> pickStage(PickPlaceChecks& checks, const std::string& object) {
   return pick;
 }
 
+/// path_approach: the free-space path from the start to C::grasp's
+/// pre-grasp (expensive, memoized in `checks`, which must outlive the stage).
+template <class C>
+Stage<C> approachStage(PickPlaceChecks& checks, const std::string& object) {
+  Stage<C> approach = namedStage<C>("path_approach", StageKind::filter);
+  approach.check = [&checks](const C& c, std::size_t) { return checks.approach(c.grasp); };
+  approach.expensive = true;
+  approach.subject = "pick of the " + object;
+  return approach;
+}
+
+/// What every pick-and-place plan holds, from a candidate whose checks all
+/// passed: task, object (motion.object), the support body, the grasp, the
+/// placement pose X_W_place (world) in orientation `o`, the arm at the grasp
+/// and at the placement, and the actions. The task adds its own scores;
+/// Planner::plan's annotatePlan adds the grasp's index and centre offset.
+inline Plan pickPlacePlan(const std::string& task, const MotionContext& motion, const std::string& support_body,
+                          const twin::Pose& X_W_place, const PlacementOrientation& o, const PickMotion& pick,
+                          const PlaceMotion& place) {
+  Plan plan;
+  plan.task = task;
+  plan.object = motion.object;
+  plan.support = support_body;
+  plan.X_object_tool = pick.grasp->X_object_tool;
+  plan.grasp_width = pick.grasp->width;
+  plan.X_W_place = X_W_place;
+  plan.q_grasp = pick.q_grasp;
+  plan.q_place = place.q_place;
+  plan.actions = buildActions(motion, pick, place);
+  plan.upright_error = o.upright_error;
+  return plan;
+}
+
 }  // namespace tandem::planner::detail
