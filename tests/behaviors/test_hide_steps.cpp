@@ -7,6 +7,7 @@
 #include <tandem/hw/twin_driver.hpp>
 #include <tandem/planner/visibility_score.hpp>
 #include <tandem/twin/input_error.hpp>
+#include <tandem_test/bad_step_param.hpp>
 #include <tandem_test/scene_fixtures.hpp>
 
 #include <gtest/gtest.h>
@@ -50,23 +51,16 @@ TEST(HideParams, TheDefaultEffortIsTheLeast) {
   EXPECT_NEAR(r.hide.max_visible_fraction, 0.05, 1e-12);  // the hide band's maximum
 }
 
-void expectBadParam(const std::string& name, double value, const std::string& fragment) {
-  try {
-    (void)makeTaskRequest(hideStep(name, value), 0);
-    FAIL() << "expected an InputError for " << name;
-  } catch (const twin::InputError& e) {
-    EXPECT_EQ(e.key(), "sequence[0].params." + name);
-    EXPECT_EQ(e.line(), 12);
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
+TEST(HideParams, AFractionalEffortIsRejected) {
+  tandem_test::expectBadStepParam(hideStep("effort", 1.5), 0, "effort", 1.5, "expected a whole number");
 }
-
-TEST(HideParams, AFractionalEffortIsRejected) { expectBadParam("effort", 1.5, "expected a whole number"); }
 TEST(HideParams, AnEffortBeyondDisplacementIsRejected) {
-  expectBadParam("effort", 5.0, "expected a value in [0.000000, 4.000000]");
+  tandem_test::expectBadStepParam(hideStep("effort", 5.0), 0, "effort", 5.0,
+                                  "expected a value in [0.000000, 4.000000]");
 }
 TEST(HideParams, AnUnknownParameterListsTheHideOnes) {
-  expectBadParam("region_min_x", 0.1, "unknown parameter for task 'hide'; expected one of: approach_distance");
+  tandem_test::expectBadStepParam(hideStep("region_min_x", 0.1), 0, "region_min_x", 0.1,
+                                  "unknown parameter for task 'hide'; expected one of: approach_distance");
 }
 
 twin::Scenario hideTwo() {

@@ -5,6 +5,7 @@
 #include <tandem/behaviors/task_config.hpp>
 #include <tandem/hw/twin_driver.hpp>
 #include <tandem/twin/input_error.hpp>
+#include <tandem_test/bad_step_param.hpp>
 #include <tandem_test/hold_fixtures.hpp>
 
 #include <gtest/gtest.h>
@@ -39,36 +40,28 @@ TEST(HoldParams, MapOntoTheShowAndGiveRequests) {
   EXPECT_NEAR(rg.show.hold_distance, planner::ShowParams{}.hold_distance, 1e-12);  // show's own untouched
 }
 
-void expectBadParam(const std::string& scenario, const std::string& name, double value, const std::string& fragment) {
-  twin::Scenario s = tandem_test::scenarioFile(scenario);
-  s.sequence[0].params[name] = {value, 33};
-  try {
-    (void)makeTaskRequest(s, 0);
-    FAIL() << "expected an InputError for " << name;
-  } catch (const twin::InputError& e) {
-    EXPECT_EQ(e.key(), "sequence[0].params." + name);
-    EXPECT_EQ(e.line(), 33);
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
-}
-
 TEST(HoldParams, FractionalSwitchesAreRejected) {
-  expectBadParam("show_horse.yaml", "use_visibility", 0.5, "expected a whole number");
-  expectBadParam("give_bottle.yaml", "use_simultaneous", 0.5, "expected a whole number");
-  expectBadParam("show_horse.yaml", "max_places", 2.5, "expected a whole number");
+  tandem_test::expectBadStepParam(tandem_test::scenarioFile("show_horse.yaml"), 0, "use_visibility", 0.5,
+                                  "expected a whole number");
+  tandem_test::expectBadStepParam(tandem_test::scenarioFile("give_bottle.yaml"), 0, "use_simultaneous", 0.5,
+                                  "expected a whole number");
+  tandem_test::expectBadStepParam(tandem_test::scenarioFile("show_horse.yaml"), 0, "max_places", 2.5,
+                                  "expected a whole number");
 }
 
 TEST(HoldParams, OutOfRangeAnglesAreRejected) {
-  expectBadParam("show_horse.yaml", "max_top_angle", 4.0, "expected a value in [0.000000, 3.141593], got 4.000000");
+  tandem_test::expectBadStepParam(tandem_test::scenarioFile("show_horse.yaml"), 0, "max_top_angle", 4.0,
+                                  "expected a value in [0.000000, 3.141593], got 4.000000");
 }
 
 TEST(HoldParams, AnEmptyBoxOfHoldPointsNamesTheKey) {
-  expectBadParam("show_horse.yaml", "max_distance", 0.30,
+  tandem_test::expectBadStepParam(tandem_test::scenarioFile("show_horse.yaml"), 0, "max_distance", 0.30,
                  "expected max_distance (0.300000) above min_distance (0.350000)");
 }
 
 TEST(HoldParams, GiveOnlyNameIsUnknownToShow) {
-  expectBadParam("show_horse.yaml", "use_simultaneous", 1, "unknown parameter for task 'show'; expected one of: ");
+  tandem_test::expectBadStepParam(tandem_test::scenarioFile("show_horse.yaml"), 0, "use_simultaneous", 1,
+                                  "unknown parameter for task 'show'; expected one of: ");
 }
 
 TEST(HoldRun, TheShownHorseStaysHeldAndALaterStepNeedingItFailsWithAReason) {

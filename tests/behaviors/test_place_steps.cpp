@@ -5,6 +5,7 @@
 #include <tandem/behaviors/task_config.hpp>
 #include <tandem/hw/twin_driver.hpp>
 #include <tandem/twin/input_error.hpp>
+#include <tandem_test/bad_step_param.hpp>
 #include <tandem_test/scene_fixtures.hpp>
 
 #include <nlohmann/json.hpp>
@@ -39,27 +40,18 @@ TEST(PlaceParams, MapOntoThePlaceRequest) {
   EXPECT_NEAR(r1.place.region_max_y, -0.20, 1e-12);
 }
 
-void expectBadParam(const std::string& name, double value, const std::string& fragment) {
-  twin::Scenario s = placeScenario();
-  s.sequence[1].params[name] = {value, 33};
-  try {
-    (void)makeTaskRequest(s, 1);
-    FAIL() << "expected an InputError for " << name;
-  } catch (const twin::InputError& e) {
-    EXPECT_EQ(e.key(), "sequence[1].params." + name);
-    EXPECT_EQ(e.line(), 33);
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
+TEST(PlaceParams, FractionalRelaxUprightIsRejected) {
+  tandem_test::expectBadStepParam(placeScenario(), 1, "relax_upright", 0.5, "expected a whole number");
 }
 
-TEST(PlaceParams, FractionalRelaxUprightIsRejected) { expectBadParam("relax_upright", 0.5, "expected a whole number"); }
-
 TEST(PlaceParams, EmptyRegionNamesTheMaxKey) {
-  expectBadParam("region_max_y", -0.50, "expected a value above region_min_y (-0.450000), got -0.500000");
+  tandem_test::expectBadStepParam(placeScenario(), 1, "region_max_y", -0.50,
+                                  "expected a value above region_min_y (-0.450000), got -0.500000");
 }
 
 TEST(PlaceParams, MakeAccessibleOnlyNameIsUnknownToPlace) {
-  expectBadParam("max_triplets", 5, "unknown parameter for task 'place'; expected one of: approach_distance");
+  tandem_test::expectBadStepParam(placeScenario(), 1, "max_triplets", 5,
+                                  "unknown parameter for task 'place'; expected one of: approach_distance");
 }
 
 // The run on the twin: both objects end on the named supports, and a step

@@ -6,6 +6,7 @@
 #include <tandem/hw/twin_driver.hpp>
 #include <tandem/planner/planner.hpp>
 #include <tandem/twin/input_error.hpp>
+#include <tandem_test/bad_step_param.hpp>
 #include <tandem_test/scene_fixtures.hpp>
 
 #include <nlohmann/json.hpp>
@@ -43,27 +44,18 @@ TEST(PregraspParams, MapOntoThePregraspRotateRequest) {
   EXPECT_NEAR(r.pregrasp_rotate.lift_off_height, 0.05, 1e-12);
 }
 
-void expectBadParam(const std::string& name, double value, const std::string& fragment) {
-  twin::Scenario s = kettleScenario();
-  s.sequence[0].params[name] = {value, 33};
-  try {
-    (void)makeTaskRequest(s, 0);
-    FAIL() << "expected an InputError for " << name;
-  } catch (const twin::InputError& e) {
-    EXPECT_EQ(e.key(), "sequence[0].params." + name);
-    EXPECT_EQ(e.line(), 33);
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
-}
-
 TEST(PregraspParams, OutOfRangeNamesTheKeyAndTheRange) {
-  expectBadParam("pivot_velocity_scale", 2.0, "expected a value in [0.010000, 1.000000], got 2.000000");
+  tandem_test::expectBadStepParam(kettleScenario(), 0, "pivot_velocity_scale", 2.0,
+                                  "expected a value in [0.010000, 1.000000], got 2.000000");
 }
 
-TEST(PregraspParams, FractionalJointNumberIsRejected) { expectBadParam("cost_joint", 2.5, "expected a whole number"); }
+TEST(PregraspParams, FractionalJointNumberIsRejected) {
+  tandem_test::expectBadStepParam(kettleScenario(), 0, "cost_joint", 2.5, "expected a whole number");
+}
 
 TEST(PregraspParams, MakeAccessibleNameIsUnknownToPregraspRotate) {
-  expectBadParam("grid_step", 0.05, "unknown parameter for task 'pregrasp_rotate'; expected one of: angle_max");
+  tandem_test::expectBadStepParam(kettleScenario(), 0, "grid_step", 0.05,
+                                  "unknown parameter for task 'pregrasp_rotate'; expected one of: angle_max");
 }
 
 TEST(PregraspLoader, TransportStepKeepsItsPregraspOption) {
