@@ -17,8 +17,8 @@
 #include <tandem/planner/constraint_hierarchy.hpp>
 #include <tandem/planner/flat_search.hpp>
 
-#include <Eigen/Dense>
 #include <benchmark/benchmark.h>
+#include <Eigen/Dense>
 
 #include <chrono>
 #include <cmath>
@@ -111,7 +111,8 @@ struct Instance {
       return out;
     };
     t.stages.push_back(places);
-    t.stages.push_back(filter("place_support", [this](const Pick& c) { return place_ok[c.place]; }, "is off the support"));
+    t.stages.push_back(filter(
+        "place_support", [this](const Pick& c) { return place_ok[c.place]; }, "is off the support"));
     tp::Stage<Pick> orients;
     orients.name = "orientations_PO";
     orients.kind = tp::StageKind::generator;
@@ -121,7 +122,8 @@ struct Instance {
       return out;
     };
     t.stages.push_back(orients);
-    t.stages.push_back(filter("stable", [this](const Pick& c) { return orient_ok[c.orient]; }, "is not stable"));
+    t.stages.push_back(filter(
+        "stable", [this](const Pick& c) { return orient_ok[c.orient]; }, "is not stable"));
     tp::Stage<Pick> grasps;
     grasps.name = "grasps_GL";
     grasps.kind = tp::StageKind::generator;
@@ -134,7 +136,8 @@ struct Instance {
     t.stages.push_back(filter(
         "grasp_orientation", [this](const Pick& c) { return pair_ok[c.orient * kGrasps + c.grasp]; },
         "is blocked by the support"));
-    t.stages.push_back(filter("ik", [this](const Pick& c) { return planarIk(target(c)); }, "has no IK solution"));
+    t.stages.push_back(filter(
+        "ik", [this](const Pick& c) { return planarIk(target(c)); }, "has no IK solution"));
     t.stages.back().expensive = true;
     return t;
   }

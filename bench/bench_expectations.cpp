@@ -30,9 +30,7 @@ void BM_CheckExpectations(benchmark::State& state) {
       e.max_top_tilt = 0.1;
       e.held = false;
       break;
-    case 1:
-      e.faces_eye = "alice";
-      break;
+    case 1: e.faces_eye = "alice"; break;
     default:
       e.hidden_from = "alice";
       e.hidden_effort = twin::SeeEffort::torso;

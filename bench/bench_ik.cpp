@@ -66,9 +66,9 @@ struct PandaSetup {
   tandem::twin::RobotDescription robot = tandem_test::pandaDescription();
   KinematicChain chain{robot, "panda_link0", "panda_link8"};
   std::vector<Eigen::VectorXd> configurations;
-  std::vector<Pose> targets;  // X_link0_link8
+  std::vector<Pose> targets;        // X_link0_link8
   std::vector<Pose> large_targets;  // largeTargetCount() more, drawn after `targets`
-  Eigen::VectorXd ready;      // the seed of every solve
+  Eigen::VectorXd ready;            // the seed of every solve
 
   PandaSetup() {
     std::mt19937_64 rng(kTargetSeed);
@@ -87,8 +87,8 @@ struct PandaSetup {
       targets.push_back(chain.toolPose(q));
     }
     ready.resize(7);
-    ready << 0.0, -std::numbers::pi / 4, 0.0, -3 * std::numbers::pi / 4, 0.0,
-        std::numbers::pi / 2, std::numbers::pi / 4;
+    ready << 0.0, -std::numbers::pi / 4, 0.0, -3 * std::numbers::pi / 4, 0.0, std::numbers::pi / 2,
+        std::numbers::pi / 4;
   }
 };
 
@@ -100,8 +100,7 @@ const PandaSetup& setup() {
 bool reached(const KinematicChain& chain, const Eigen::VectorXd& q, const Pose& target) {
   const Pose X = chain.toolPose(q);
   const double dp = (X.translation() - target.translation()).norm();
-  const double dr =
-      Eigen::AngleAxisd(Eigen::Matrix3d(X.linear() * target.linear().transpose())).angle();
+  const double dr = Eigen::AngleAxisd(Eigen::Matrix3d(X.linear() * target.linear().transpose())).angle();
   return dp <= kPositionTolerance && dr <= kOrientationTolerance;
 }
 
@@ -283,20 +282,18 @@ BENCHMARK(BM_PandaIk10k_TandemAnalytic)->Iterations(1)->Unit(benchmark::kMillise
 KDL::Frame toKdl(const Pose& X) {
   const Eigen::Matrix3d& R = X.linear();
   const Eigen::Vector3d& p = X.translation();
-  return KDL::Frame(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0),
-                                  R(2, 1), R(2, 2)),
+  return KDL::Frame(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)),
                     KDL::Vector(p.x(), p.y(), p.z()));
 }
 
 /// The same base -> tip path as a KDL chain, one segment per URDF joint (as
 /// kdl_parser builds it): the joint turns about its axis expressed in the
 /// parent frame, through the joint origin, and the segment tip is the origin.
-KDL::Chain toKdlChain(const tandem::twin::RobotDescription& robot, const std::string& base,
-                      const std::string& tip) {
+KDL::Chain toKdlChain(const tandem::twin::RobotDescription& robot, const std::string& base, const std::string& tip) {
   std::vector<const tandem::twin::Joint*> path;
   for (std::string link = tip; link != base;) {
-    const auto it = std::find_if(robot.joints.begin(), robot.joints.end(),
-                                 [&](const auto& j) { return j.child_link == link; });
+    const auto it =
+        std::find_if(robot.joints.begin(), robot.joints.end(), [&](const auto& j) { return j.child_link == link; });
     path.push_back(&*it);
     link = it->parent_link;
   }
@@ -306,8 +303,7 @@ KDL::Chain toKdlChain(const tandem::twin::RobotDescription& robot, const std::st
     const KDL::Frame origin = toKdl(j->origin);
     if (j->movable()) {
       const KDL::Vector axis = origin.M * KDL::Vector(j->axis.x(), j->axis.y(), j->axis.z());
-      const auto type = j->type == tandem::twin::JointType::prismatic ? KDL::Joint::TransAxis
-                                                                      : KDL::Joint::RotAxis;
+      const auto type = j->type == tandem::twin::JointType::prismatic ? KDL::Joint::TransAxis : KDL::Joint::RotAxis;
       chain.addSegment(KDL::Segment(j->child_link, KDL::Joint(j->name, origin.p, axis, type), origin));
     } else {
       chain.addSegment(KDL::Segment(j->child_link, KDL::Joint(j->name, KDL::Joint::None), origin));

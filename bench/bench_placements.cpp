@@ -16,10 +16,10 @@ namespace {
 // A lathed bottle along z (m), 0.25 m tall and centred: body, shoulder,
 // neck; `segments` around, a centre vertex per cap (16 rings).
 tandem::twin::TriangleMesh latheBottle(int segments) {
-  const double profile[][2] = {{0.032, 0.00}, {0.033, 0.01}, {0.033, 0.04}, {0.033, 0.07}, {0.033, 0.10},
-                               {0.033, 0.13}, {0.032, 0.15}, {0.029, 0.17}, {0.024, 0.19}, {0.019, 0.205},
-                               {0.015, 0.215}, {0.013, 0.22}, {0.013, 0.23}, {0.013, 0.24}, {0.014, 0.245},
-                               {0.013, 0.25}};
+  const double profile[][2] = {{0.032, 0.00}, {0.033, 0.01},  {0.033, 0.04},  {0.033, 0.07},
+                               {0.033, 0.10}, {0.033, 0.13},  {0.032, 0.15},  {0.029, 0.17},
+                               {0.024, 0.19}, {0.019, 0.205}, {0.015, 0.215}, {0.013, 0.22},
+                               {0.013, 0.23}, {0.013, 0.24},  {0.014, 0.245}, {0.013, 0.25}};
   std::vector<Eigen::Vector2d> rings;
   for (const auto& r : profile) rings.emplace_back(r[0], r[1] - 0.125);
   return tandem_test::latheMesh(rings, segments);
@@ -95,7 +95,10 @@ BENCHMARK(BM_ConvexMeshHull10k)->Unit(benchmark::kMillisecond)->Repetitions(5)->
 void BM_StablePlacements10kFreshWorkspace(benchmark::State& state) {
   runPlacements(state, tandem_test::vaseMesh(100, 100), nullptr);
 }
-BENCHMARK(BM_StablePlacements10kFreshWorkspace)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_StablePlacements10kFreshWorkspace)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 // The same vase with a 1 mm groove every tenth ring: no longer convex, so
 // the hull takes the general path (Bullet's hull, then facet clustering),
@@ -128,6 +131,12 @@ void BM_GripperGrasps(benchmark::State& state) {
   }
   state.counters["grasps"] = static_cast<double>(n);
 }
-BENCHMARK(BM_GripperGrasps)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_GripperGrasps)
+    ->Arg(500)
+    ->Arg(1000)
+    ->Arg(2000)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 }  // namespace

@@ -62,7 +62,7 @@ void refinement(benchmark::State& state, PostureCost cost) {
   const PregraspOptions o = b.options(cost);
   std::size_t k = 0;
   double steps = 0.0;
-  double gain = 0.0;  // cost units
+  double gain = 0.0;      // cost units
   double postures = 0.0;  // IK-mapped subspace points, counted through the filter
   const PostureFilter count = [&postures](const Eigen::VectorXd&) {
     postures += 1.0;
@@ -79,8 +79,7 @@ void refinement(benchmark::State& state, PostureCost cost) {
   state.counters["cost_gain"] = benchmark::Counter(gain, benchmark::Counter::kAvgIterations);
   state.counters["ik_maps"] = benchmark::Counter(postures, benchmark::Counter::kAvgIterations);
   // Time per accepted gradient step, in the benchmark's time unit.
-  state.counters["per_step"] =
-      benchmark::Counter(steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["per_step"] = benchmark::Counter(steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void BM_PregraspRefinement(benchmark::State& state) { refinement(state, {PostureCostKind::payload_margin, -1}); }

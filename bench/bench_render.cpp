@@ -41,8 +41,8 @@ DrawList tableScene() {
 void BM_RenderIds(benchmark::State& state) {
   Renderer renderer;
   const DrawList items = tableScene();
-  Camera camera = lookAt({0.2, 0.0, 1.4}, {1.5, 0.0, 0.8}, static_cast<int>(state.range(0)),
-                         static_cast<int>(state.range(1)));
+  Camera camera =
+      lookAt({0.2, 0.0, 1.4}, {1.5, 0.0, 0.8}, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   (void)renderer.renderIds(items, camera);  // uploads meshes, allocates the FBO
   for (auto _ : state) {
     IdImage img = renderer.renderIds(items, camera);
@@ -55,8 +55,8 @@ BENCHMARK(BM_RenderIds)->Args({320, 240})->Args({640, 480})->Unit(benchmark::kMi
 void BM_RenderColor(benchmark::State& state) {
   Renderer renderer;
   const DrawList items = tableScene();
-  Camera camera = lookAt({0.2, 0.0, 1.4}, {1.5, 0.0, 0.8}, static_cast<int>(state.range(0)),
-                         static_cast<int>(state.range(1)));
+  Camera camera =
+      lookAt({0.2, 0.0, 1.4}, {1.5, 0.0, 0.8}, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   (void)renderer.renderColor(items, camera);
   for (auto _ : state) {
     ColorImage img = renderer.renderColor(items, camera);

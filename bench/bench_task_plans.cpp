@@ -20,7 +20,6 @@
 #include <string>
 #include <vector>
 
-
 namespace {
 
 struct TaskStep {
@@ -31,10 +30,14 @@ struct TaskStep {
 // Every planned task's scenario step: make_accessible (three objects), place
 // (two), hide (two: upright, then laid down), show (the toy horse, Fig. 7) and
 // give (the bottle, Fig. 8).
-const TaskStep kSteps[] = {{"make_accessible_three.yaml", 0}, {"make_accessible_three.yaml", 1},
-                           {"make_accessible_three.yaml", 2}, {"place_on_box.yaml", 0},
-                           {"place_on_box.yaml", 1},          {"hide_two.yaml", 0},
-                           {"hide_two.yaml", 1},              {"show_horse.yaml", 0},
+const TaskStep kSteps[] = {{"make_accessible_three.yaml", 0},
+                           {"make_accessible_three.yaml", 1},
+                           {"make_accessible_three.yaml", 2},
+                           {"place_on_box.yaml", 0},
+                           {"place_on_box.yaml", 1},
+                           {"hide_two.yaml", 0},
+                           {"hide_two.yaml", 1},
+                           {"show_horse.yaml", 0},
                            {"give_bottle.yaml", 0}};
 
 tandem::twin::Scenario loadSteps(const std::string& name) {

@@ -27,7 +27,8 @@ std::vector<twin::Pose> candidates(const twin::World& world, const std::string& 
   const double z = world.objectPose(object).translation().z();
   std::vector<twin::Pose> poses;
   for (std::size_t k = 0; k < n; ++k) {
-    poses.push_back(twin::makePose({x(rng), y(rng), z}, Eigen::Quaterniond(Eigen::AngleAxisd(yaw(rng), Eigen::Vector3d::UnitZ()))));
+    poses.push_back(
+        twin::makePose({x(rng), y(rng), z}, Eigen::Quaterniond(Eigen::AngleAxisd(yaw(rng), Eigen::Vector3d::UnitZ()))));
   }
   return poses;
 }
@@ -52,13 +53,19 @@ void BM_VisibilityScore(benchmark::State& state) {
     benchmark::DoNotOptimize(scores.data());
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * batch));
-  state.counters["ms_per_candidate"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * batch) * 1e-3, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ms_per_candidate"] = benchmark::Counter(static_cast<double>(state.iterations() * batch) * 1e-3,
+                                                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["first_visible_fraction"] = visible;
   state.SetLabel(object);
 }
 BENCHMARK(BM_VisibilityScore)
-    ->Args({1, 0})->Args({16, 0})->Args({64, 0})->Args({256, 0})->Args({64, 2})
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+    ->Args({1, 0})
+    ->Args({16, 0})
+    ->Args({64, 0})
+    ->Args({256, 0})
+    ->Args({64, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 
 }  // namespace

@@ -77,9 +77,7 @@ int ikCommand(const std::vector<std::string>& raw) {
   std::optional<planner::RobotModel> model;
   try {
     model.emplace(robot, *base, *tip);
-  } catch (const std::invalid_argument& e) {
-    throw twin::InputError(path, 0, "--base/--tip", e.what());
-  }
+  } catch (const std::invalid_argument& e) { throw twin::InputError(path, 0, "--base/--tip", e.what()); }
   if (model->dof() == 0) {
     throw twin::InputError(path, 0, "--base/--tip",
                            "the chain '" + *base + "' -> '" + *tip + "' has no movable joint to solve for");
@@ -88,9 +86,7 @@ int ikCommand(const std::vector<std::string>& raw) {
   const planner::IkOptions numeric;  // defaults: 1e-4 m, 1e-3 rad, 50 ms budget
   try {
     solver.emplace(*model, *choice, numeric);
-  } catch (const std::invalid_argument& e) {
-    throw twin::InputError(path, 0, "--solver", e.what());
-  }
+  } catch (const std::invalid_argument& e) { throw twin::InputError(path, 0, "--solver", e.what()); }
 
   std::mt19937_64 rng(seed);
   Summary s;

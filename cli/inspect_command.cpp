@@ -29,18 +29,16 @@ namespace {
 constexpr int kTileWidth = 320;
 constexpr int kTileHeight = 240;
 constexpr int kSheetColumns = 4;
-constexpr int kGraspTiles = 2;       // tiles of sample grasps after the placements
-constexpr int kGraspsPerTile = 4;    // gripper models drawn in each
-constexpr double kLineWidth = 0.002; // m, the COM line's and facet outline's thickness
+constexpr int kGraspTiles = 2;        // tiles of sample grasps after the placements
+constexpr int kGraspsPerTile = 4;     // gripper models drawn in each
+constexpr double kLineWidth = 0.002;  // m, the COM line's and facet outline's thickness
 
 double parseNumber(const std::string& flag, const std::string& text) {
   std::size_t used = 0;
   double v = 0.0;
   try {
     v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
+  } catch (const std::exception&) { used = 0; }
   if (used == 0 || used != text.size() || !std::isfinite(v)) {
     throw UsageError{flag + " expects a number, got '" + text + "'"};
   }
@@ -148,8 +146,8 @@ twin::ColorImage graspTile(twin::Renderer& renderer, const Sheet& sheet, const p
   object.mesh = sheet.object;
   object.rgba = {0.8f, 0.45f, 0.2f, 1.0f};
   items.push_back(object);
-  const twin::Rgba colours[] = {{0.2f, 0.7f, 0.3f, 1.0f}, {0.2f, 0.4f, 0.9f, 1.0f}, {0.9f, 0.8f, 0.2f, 1.0f},
-                                {0.6f, 0.3f, 0.8f, 1.0f}};
+  const twin::Rgba colours[] = {
+      {0.2f, 0.7f, 0.3f, 1.0f}, {0.2f, 0.4f, 0.9f, 1.0f}, {0.9f, 0.8f, 0.2f, 1.0f}, {0.6f, 0.3f, 0.8f, 1.0f}};
   for (std::size_t i = 0; i < grasps.size(); ++i) {
     const auto& g = grasps[i];
     const double opening = std::min(gripper.max_opening, g.width + 0.005);
@@ -205,8 +203,8 @@ void writeSheet(const std::string& path, const twin::TriangleMesh& mesh, const E
   for (int t = 0; t < kGraspTiles; ++t) {
     // Spread the samples over the ranking: tile t shows grasps t, t + T, ...
     std::vector<planner::GripperGrasp> sample;
-    for (std::size_t i = static_cast<std::size_t>(t); i < k.grasps.size() && sample.size() < static_cast<std::size_t>(kGraspsPerTile);
-         i += kGraspTiles * 7) {
+    for (std::size_t i = static_cast<std::size_t>(t);
+         i < k.grasps.size() && sample.size() < static_cast<std::size_t>(kGraspsPerTile); i += kGraspTiles * 7) {
       sample.push_back(k.grasps[i]);
     }
     tiles.push_back(graspTile(renderer, sheet, gripper, sample, com));
@@ -273,8 +271,10 @@ int inspectCommand(const std::vector<std::string>& raw) {
     j["placements"] = nlohmann::json::array();
     for (const auto& p : k.placements) {
       const auto& n = p.contact_normal;
-      j["placements"].push_back({{"normal", {n.x(), n.y(), n.z()}}, {"stability", p.stability},
-                                 {"facet", p.facet}, {"com_height", p.com_height}});
+      j["placements"].push_back({{"normal", {n.x(), n.y(), n.z()}},
+                                 {"stability", p.stability},
+                                 {"facet", p.facet},
+                                 {"com_height", p.com_height}});
     }
     j["grasps"] = {{"gripper", k.grasps.size()}, {"human_hand", k.hand_grasps.size()}};
     j["simultaneous_pairs"] = k.simultaneous.size();
@@ -296,8 +296,8 @@ int inspectCommand(const std::vector<std::string>& raw) {
     for (std::size_t i = 0; i < k.placements.size(); ++i) {
       const auto& p = k.placements[i];
       std::printf("  %2zu. facet %d, normal (%+.3f, %+.3f, %+.3f), tipping angle %.1f deg, COM %.3f m up\n", i + 1,
-                  p.facet, p.contact_normal.x(), p.contact_normal.y(), p.contact_normal.z(),
-                  p.stability * 180.0 / M_PI, p.com_height);
+                  p.facet, p.contact_normal.x(), p.contact_normal.y(), p.contact_normal.z(), p.stability * 180.0 / M_PI,
+                  p.com_height);
     }
     std::printf("grasps: gripper %zu (%.1f ms), human hand %zu (%.1f ms)\n", k.grasps.size(), ms.gripper_grasps_ms,
                 k.hand_grasps.size(), ms.hand_grasps_ms);

@@ -27,9 +27,8 @@ namespace tp = tandem::planner;
 
 // Colours by effort level, least first: green, teal, yellow, orange, red.
 const std::array<twin::Rgba, tp::kEffortLevelCount> kLevelColours{
-    twin::Rgba{0.10f, 0.75f, 0.25f, 1.0f}, twin::Rgba{0.10f, 0.65f, 0.75f, 1.0f},
-    twin::Rgba{0.95f, 0.85f, 0.10f, 1.0f}, twin::Rgba{0.95f, 0.50f, 0.10f, 1.0f},
-    twin::Rgba{0.85f, 0.15f, 0.15f, 1.0f}};
+    twin::Rgba{0.10f, 0.75f, 0.25f, 1.0f}, twin::Rgba{0.10f, 0.65f, 0.75f, 1.0f}, twin::Rgba{0.95f, 0.85f, 0.10f, 1.0f},
+    twin::Rgba{0.95f, 0.50f, 0.10f, 1.0f}, twin::Rgba{0.85f, 0.15f, 0.15f, 1.0f}};
 
 // One mesh per level: a small cube at every other cell along each axis (an
 // eighth of the cells, so the scene stays visible through them).
@@ -127,7 +126,8 @@ int mightabilityCommand(const std::vector<std::string>& raw) {
     j["cells"]["see"] = countsJson(*map, tp::Ability::see);
     j["cells"]["reach"] = countsJson(*map, tp::Ability::reach);
     j["see_available"] = map->hasSee();
-    j["grid"] = {{"size", {g.size[0], g.size[1], g.size[2]}}, {"resolution_m", g.resolution},
+    j["grid"] = {{"size", {g.size[0], g.size[1], g.size[2]}},
+                 {"resolution_m", g.resolution},
                  {"origin", {g.origin.x(), g.origin.y(), g.origin.z()}}};
     j["ms"] = map->stats().ms;
     j["rays_cast"] = map->stats().rays_cast;

@@ -73,7 +73,7 @@ struct Context {
   const planner::PandaIk& ik;
   planner::ScenePivotSetup base;  ///< at the scenario's orientation
   planner::CollisionChecker& checker;
-  std::string object;             ///< the object's name
+  std::string object;  ///< the object's name
 };
 
 nlohmann::json postureJson(const Context& ctx, const GraspingPosture& p) {
@@ -81,8 +81,8 @@ nlohmann::json postureJson(const Context& ctx, const GraspingPosture& p) {
   j["object_angle_deg"] = p.object_angle * kDeg;
   j["payload_margin_kg"] = p.payload_margin_kg;
   j["limiting_joint"] = p.limiting_joint + 1;
-  j["limiting_joint_name"] = p.limiting_joint >= 0 ? ctx.model.jointNames()[static_cast<std::size_t>(p.limiting_joint)]
-                                                   : std::string();
+  j["limiting_joint_name"] =
+      p.limiting_joint >= 0 ? ctx.model.jointNames()[static_cast<std::size_t>(p.limiting_joint)] : std::string();
   j["cost"] = p.cost;
   j["redundancy"] = p.redundancy;
   j["grasp"] = ctx.base.grasp_ids[p.grasp_index];
@@ -183,8 +183,8 @@ bool directExecutable(const Context& ctx, const planner::PivotSetup& setup, cons
   for (const auto* p : {&*r.refined, r.initial ? &*r.initial : nullptr}) {
     if (!p || ok || p->payload_margin_kg < 0.0) continue;
     const twin::Pose X_base_tool = planner::graspTarget(setup, p->object_angle, p->grasp_index, ctx.base.gravity_base);
-    const planner::PoseTrackResult a = planner::approachToGrasp(
-        ctx.ik, X_base_tool, motion.approach_distance, p->q, [&](const Eigen::VectorXd& q) { return arm.valid(q); });
+    const planner::PoseTrackResult a = planner::approachToGrasp(ctx.ik, X_base_tool, motion.approach_distance, p->q,
+                                                                [&](const Eigen::VectorXd& q) { return arm.valid(q); });
     ok = a.solved();
     if (!ok) why = "the straight approach to the handle fails (" + a.reason + ")";
   }
@@ -204,8 +204,8 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int pregraspCommand(const std::vector<std::string>& raw) {
-  const Arguments args(raw, {"--object", "--cost", "--sweep", "--asset-path"}, {"--json", "--compare-costs", "--no-cache"},
-                       {"--asset-path"});
+  const Arguments args(raw, {"--object", "--cost", "--sweep", "--asset-path"},
+                       {"--json", "--compare-costs", "--no-cache"}, {"--asset-path"});
   if (args.positional().size() != 1) throw UsageError{"expects exactly one SCENARIO file"};
   const auto object_name = args.value("--object");
   if (!object_name) throw UsageError{"--object OBJ is required"};
@@ -223,8 +223,8 @@ int pregraspCommand(const std::vector<std::string>& raw) {
     std::string names;
     for (const auto& o : scene.objects) names += (names.empty() ? "" : ", ") + o.name;
     throw twin::InputError(scenario.source_path, 0, "--object",
-                           "no object named '" + *object_name + "', expected one of: " +
-                               (names.empty() ? std::string("(no objects)") : names));
+                           "no object named '" + *object_name +
+                               "', expected one of: " + (names.empty() ? std::string("(no objects)") : names));
   }
   const planner::RobotModel model(*scene.robot.description, scene.robot.arm_base_link, scene.robot.arm_tip_link,
                                   scene.robot.tool_offset);
@@ -259,8 +259,8 @@ int pregraspCommand(const std::vector<std::string>& raw) {
   checker.arm().setIgnored({twin::objectBody(object->name)});
   checker.arm().setGripperWidth(scene.robot.gripper.max_width);
 
-  Context ctx{scenario, model, ik, planner::makeScenePivotSetup(scene, *object, knowledge.grasps, params.gripper),
-              checker, object->name};
+  Context ctx{scenario, model,       ik, planner::makeScenePivotSetup(scene, *object, knowledge.grasps, params.gripper),
+              checker,  object->name};
 
   // Rotation is counted by the pregrasp_rotate task itself, on the same
   // knowledge (cache) and with the same cost.
@@ -318,10 +318,11 @@ int pregraspCommand(const std::vector<std::string>& raw) {
       std::printf("  pregrasp_rotate plan: ok, object angle %.2f deg, the handle grasped where it stands\n",
                   rotation0.plan->object_angle * kDeg);
     } else {
-      std::printf("  pregrasp_rotate plan: ok, object angle %.2f deg, a turning grasp turned it %.1f deg in %zu "
-                  "turn(s) first\n",
-                  rotation0.plan->object_angle * kDeg, rotation0.plan->turned_angle * kDeg,
-                  rotation0.plan->turning_grasps.size());
+      std::printf(
+          "  pregrasp_rotate plan: ok, object angle %.2f deg, a turning grasp turned it %.1f deg in %zu "
+          "turn(s) first\n",
+          rotation0.plan->object_angle * kDeg, rotation0.plan->turned_angle * kDeg,
+          rotation0.plan->turning_grasps.size());
     }
   }
 
@@ -435,9 +436,10 @@ int pregraspCommand(const std::vector<std::string>& raw) {
       if (!json) {
         std::printf("compare costs: payload-margin optima limited by");
         for (const auto& [joint, count] : limiting) std::printf(" joint %d ×%d", joint + 1, count);
-        std::printf("; single-joint cost on joint %d: object angles differ by %.1f deg on average (median %.1f, "
-                    "max %.1f) over %zu orientations\n",
-                    weakest + 1, mean_diff, median(differences), max_diff, differences.size());
+        std::printf(
+            "; single-joint cost on joint %d: object angles differ by %.1f deg on average (median %.1f, "
+            "max %.1f) over %zu orientations\n",
+            weakest + 1, mean_diff, median(differences), max_diff, differences.size());
       }
     }
   }

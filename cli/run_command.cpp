@@ -24,15 +24,16 @@ double positiveNumber(const Arguments& args, const std::string& flag, double fal
     std::size_t used = 0;
     const double x = std::stod(*v, &used);
     if (used == v->size() && std::isfinite(x) && x > 0.0) return x;
-  } catch (const std::exception&) {
-  }
+  } catch (const std::exception&) {}
   throw UsageError{flag + " expects a number > 0, got '" + *v + "'"};
 }
 
 }  // namespace
 
 int runCommand(const std::vector<std::string>& raw) {
-  const Arguments args(raw, {"--out", "--seed", "--asset-path", "--target", "--journal", "--resume", "--divergence-tol", "--token", "--tls-root-cert"},
+  const Arguments args(raw,
+                       {"--out", "--seed", "--asset-path", "--target", "--journal", "--resume", "--divergence-tol",
+                        "--token", "--tls-root-cert"},
                        {"--no-images", "--no-cache", "--twin-first"}, {"--asset-path"});
   if (args.positional().size() != 1) throw UsageError{"expects exactly one SCENARIO file"};
   const std::string scenario_path = args.positional()[0];

@@ -34,7 +34,8 @@ behaviors::RunReport runScenario(const twin::Scenario& scenario, const std::stri
   // Object knowledge is cached on disk across runs unless turned off; the
   // directory comes from the environment here, at the edge.
   if (settings.use_cache) {
-    if (std::string dir = planner::defaultCacheDirectory(); !dir.empty()) options.planner.knowledge_cache_directory = dir;
+    if (std::string dir = planner::defaultCacheDirectory(); !dir.empty())
+      options.planner.knowledge_cache_directory = dir;
   }
   behaviors::Sequencer sequencer(scenario, *driver, options);  // validates every step before anything moves
 
@@ -58,11 +59,12 @@ behaviors::RunReport runScenario(const twin::Scenario& scenario, const std::stri
                                                                    static_cast<int>(session.resume.first_step))
                                 : session.journal->beginRun(run_info);
   if (settings.print_steps) {
-    std::printf("tandem: %s (seed %llu), %zu steps on %s%s, loaded in %.0f ms; journal %s run %lld\n",
-                scenario.name.c_str(), static_cast<unsigned long long>(scenario.seed), scenario.sequence.size(),
-                settings.target.url.c_str(), options.twin_first ? " (twin-first)" : "",
-                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - settings.loaded_from).count(),
-                session.journal->path().c_str(), static_cast<long long>(session.run));
+    std::printf(
+        "tandem: %s (seed %llu), %zu steps on %s%s, loaded in %.0f ms; journal %s run %lld\n", scenario.name.c_str(),
+        static_cast<unsigned long long>(scenario.seed), scenario.sequence.size(), settings.target.url.c_str(),
+        options.twin_first ? " (twin-first)" : "",
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - settings.loaded_from).count(),
+        session.journal->path().c_str(), static_cast<long long>(session.run));
     if (session.resumed) {
       std::printf("tandem: resuming run %lld after its %zu completed steps\n",
                   static_cast<long long>(session.resumed->id), session.resume.first_step);
@@ -92,8 +94,9 @@ behaviors::RunReport runScenario(const twin::Scenario& scenario, const std::stri
     if (renderer && !viewer.empty()) {
       char name[64];
       std::snprintf(name, sizeof name, "step_%02d.png", r.index);
-      twin::writePng(out_dir + "/" + name,
-                     renderer->renderColor(belief.drawList(), humanEyeCamera(belief, viewer, kImageWidth, kImageHeight)));
+      twin::writePng(
+          out_dir + "/" + name,
+          renderer->renderColor(belief.drawList(), humanEyeCamera(belief, viewer, kImageWidth, kImageHeight)));
       r.image = name;
     }
     if (!print) return;

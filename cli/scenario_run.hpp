@@ -30,9 +30,9 @@ struct RunSettings {
   TargetSpec target;
   TargetOptions target_options;
   behaviors::SequencerOptions sequencer;
-  bool images{true};     ///< one PNG per step from the step's human's eye (when rendering works)
-  bool use_cache{true};  ///< object knowledge cached in planner::defaultCacheDirectory()
-  bool print_steps{true};  ///< the start line and a line per step on stdout
+  bool images{true};         ///< one PNG per step from the step's human's eye (when rendering works)
+  bool use_cache{true};      ///< object knowledge cached in planner::defaultCacheDirectory()
+  bool print_steps{true};    ///< the start line and a line per step on stdout
   std::string journal_path;  ///< empty: out_dir/journal.sqlite (unless the session's journal is open)
   /// When loading began, for the start line's "loaded in" time.
   std::chrono::steady_clock::time_point loaded_from{std::chrono::steady_clock::now()};

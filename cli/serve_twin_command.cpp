@@ -9,21 +9,20 @@
 #include <tandem/twin/input_error.hpp>
 #include <tandem/twin/loaders.hpp>
 
+#include <pthread.h>
 #include <charconv>
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <numbers>
-#include <pthread.h>
 
 namespace tandem::cli {
 
 namespace {
 
-constexpr const char* kFaultKinds =
-    "drop=SECONDS, stall=SECONDS, latency=MS, slip=METRES, slip_azimuth=DEG";
+constexpr const char* kFaultKinds = "drop=SECONDS, stall=SECONDS, latency=MS, slip=METRES, slip_azimuth=DEG";
 
 /// A finite number, or InputError naming the scenario and the flag.
 double number(const std::string& text, const std::string& file, const std::string& key) {
@@ -44,7 +43,8 @@ double nonNegative(const std::string& text, const std::string& file, const std::
 void applyFault(const std::string& spec, const std::string& file, hw::TwinFaults& f) {
   const auto eq = spec.find('=');
   if (eq == std::string::npos) {
-    throw twin::InputError(file, 0, "--fault", "expected KIND=VALUE (" + std::string(kFaultKinds) + "), got '" + spec + "'");
+    throw twin::InputError(file, 0, "--fault",
+                           "expected KIND=VALUE (" + std::string(kFaultKinds) + "), got '" + spec + "'");
   }
   const std::string kind = spec.substr(0, eq);
   const std::string value = spec.substr(eq + 1);
@@ -86,7 +86,8 @@ int serveTwinCommand(const std::vector<std::string>& raw) {
     throw twin::InputError(file, 0, options.tls_cert_file.empty() ? "--tls-cert" : "--tls-key",
                            "TLS needs both --tls-cert and --tls-key");
   }
-  for (const auto& [flag, path] : {std::pair{"--tls-cert", options.tls_cert_file}, {"--tls-key", options.tls_key_file}}) {
+  for (const auto& [flag, path] :
+       {std::pair{"--tls-cert", options.tls_cert_file}, {"--tls-key", options.tls_key_file}}) {
     if (!path.empty() && !std::ifstream(path)) throw twin::InputError(file, 0, flag, "cannot read '" + path + "'");
   }
 

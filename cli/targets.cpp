@@ -27,9 +27,7 @@ TargetSpec parseTarget(const std::string& value) {
     t.kind = TargetSpec::Kind::grpc;
     t.host = endpoint.host;
     t.port = endpoint.port;
-  } catch (const std::invalid_argument& e) {
-    throw UsageError{"--target: " + std::string(e.what())};
-  }
+  } catch (const std::invalid_argument& e) { throw UsageError{"--target: " + std::string(e.what())}; }
   return t;
 }
 
@@ -43,9 +41,7 @@ std::unique_ptr<hw::Driver> makeTarget(const TargetSpec& target, const twin::Sce
       grpc.root_cert_file = options.root_cert_file;
       try {
         return hw::connectGrpcDriver(target.url, grpc);
-      } catch (const std::invalid_argument& e) {
-        throw UsageError{"--target: " + std::string(e.what())};
-      }
+      } catch (const std::invalid_argument& e) { throw UsageError{"--target: " + std::string(e.what())}; }
     }
   }
   throw UsageError{"--target " + std::string(kExpected)};

@@ -34,12 +34,9 @@ enum class Outcome { passed, failed, bad_input };
 
 const char* toString(Outcome o) {
   switch (o) {
-    case Outcome::passed:
-      return "pass";
-    case Outcome::failed:
-      return "FAIL";
-    case Outcome::bad_input:
-      return "BAD INPUT";
+    case Outcome::passed: return "pass";
+    case Outcome::failed: return "FAIL";
+    case Outcome::bad_input: return "BAD INPUT";
   }
   return "?";
 }
@@ -143,9 +140,9 @@ ScenarioResult testScenario(const fs::path& file, const std::string& out_dir, co
     for (const auto& e : report.expectations) result.expectations_met += e.passed ? 1 : 0;
     result.outcome = report.success && report.expectations_met ? Outcome::passed : Outcome::failed;
     result.seconds = secondsSince(t0);
-    std::printf("%s %s: %s in %.1f s (%d/%d steps succeeded, %d/%d expectations met; output in %s)\n",
-                progress.c_str(), result.stem.c_str(), toString(result.outcome), result.seconds, result.steps_ok,
-                result.steps, result.expectations_met, result.expectations, out_dir.c_str());
+    std::printf("%s %s: %s in %.1f s (%d/%d steps succeeded, %d/%d expectations met; output in %s)\n", progress.c_str(),
+                result.stem.c_str(), toString(result.outcome), result.seconds, result.steps_ok, result.steps,
+                result.expectations_met, result.expectations, out_dir.c_str());
     for (const auto& s : report.steps) {
       if (s.status == behaviors::StepStatus::failed) {
         std::printf("    step %d %s %s failed: %s\n", s.index, s.task.c_str(), s.object.c_str(), s.reason.c_str());
@@ -172,8 +169,7 @@ ScenarioResult testScenario(const fs::path& file, const std::string& out_dir, co
   } catch (const std::exception& e) {
     result.outcome = Outcome::failed;
     result.seconds = secondsSince(t0);
-    std::printf("%s %s: FAIL in %.1f s — error: %s\n", progress.c_str(), result.stem.c_str(), result.seconds,
-                e.what());
+    std::printf("%s %s: FAIL in %.1f s — error: %s\n", progress.c_str(), result.stem.c_str(), result.seconds, e.what());
   }
   std::fflush(stdout);
   return result;

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -12,7 +13,6 @@
 #include <map>
 #include <set>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace tandem::cli {
 
@@ -44,9 +44,7 @@ class StateReader {
     if (!in) fail("--state", "cannot read the state file");
     try {
       return json::parse(in);
-    } catch (const json::parse_error& e) {
-      fail("--state", std::string("not a JSON state file: ") + e.what());
-    }
+    } catch (const json::parse_error& e) { fail("--state", std::string("not a JSON state file: ") + e.what()); }
   }
 
   const json& member(const json& parent, const std::string& name, const std::string& key) const {
@@ -63,7 +61,8 @@ class StateReader {
   }
 
   Eigen::VectorXd numbers(const json& v, std::size_t n, const std::string& key) const {
-    if (!v.is_array() || v.size() != n) fail(key, "expected a list of " + std::to_string(n) + " numbers, got " + v.dump());
+    if (!v.is_array() || v.size() != n)
+      fail(key, "expected a list of " + std::to_string(n) + " numbers, got " + v.dump());
     Eigen::VectorXd out(static_cast<Eigen::Index>(n));
     for (std::size_t i = 0; i < n; ++i) out[static_cast<Eigen::Index>(i)] = number(v[i], key);
     return out;
@@ -84,8 +83,7 @@ class StateReader {
   }
 
   /// `v` must be an object whose keys are exactly `expected`.
-  void sameNames(const json& v, const std::set<std::string>& expected, const std::string& key,
-                 const char* what) const {
+  void sameNames(const json& v, const std::set<std::string>& expected, const std::string& key, const char* what) const {
     if (!v.is_object()) fail(key, std::string("expected a map from ") + what + " names");
     for (const auto& [name, _] : v.items()) {
       if (!expected.count(name)) fail(key + "." + name, std::string("the scenario has no ") + what + " of that name");
@@ -118,8 +116,8 @@ void writeTwinState(const std::string& path, const twin::Observation& state) {
   };
   std::FILE* f = std::fopen(temporary.c_str(), "wb");
   if (!f) throw fail("cannot create " + temporary);
-  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0 &&
-                       ::fsync(fileno(f)) == 0;
+  const bool written =
+      std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0 && ::fsync(fileno(f)) == 0;
   if (std::fclose(f) != 0 || !written) throw fail("cannot write " + temporary);
   if (std::rename(temporary.c_str(), path.c_str()) != 0) throw fail("cannot rename " + temporary);
 }
@@ -140,8 +138,8 @@ void applyTwinState(const std::string& path, twin::Scene& scene) {
 
   const double width = r.number(r.member(doc, "gripper_width", "gripper_width"), "gripper_width");
   if (width < 0.0 || width > scene.robot.gripper.max_width) {
-    r.fail("gripper_width", "expected 0.." + std::to_string(scene.robot.gripper.max_width) + " m, got " +
-                                std::to_string(width));
+    r.fail("gripper_width",
+           "expected 0.." + std::to_string(scene.robot.gripper.max_width) + " m, got " + std::to_string(width));
   }
   // As TwinDriver::gripper() sets them: each listed finger opens half the width.
   for (const auto& finger : scene.robot.gripper.finger_joints) q[finger] = 0.5 * width;

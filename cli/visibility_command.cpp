@@ -26,8 +26,8 @@ namespace tandem::cli {
 
 namespace {
 
-constexpr int kPngWidth = 640;   // px of --png (same field of view as the scored image)
-constexpr int kPngHeight = 480;  // px
+constexpr int kPngWidth = 640;                         // px of --png (same field of view as the scored image)
+constexpr int kPngHeight = 480;                        // px
 const twin::Rgba kHighlight{1.0f, 0.85f, 0.0f, 1.0f};  // the scored object in --png
 
 std::string names(const std::vector<std::string>& list) {
@@ -59,9 +59,9 @@ int visibilityCommand(const std::vector<std::string>& raw) {
   if (!human) {
     std::vector<std::string> humans;
     for (const auto& h : scene.humans) humans.push_back(h.name);
-    throw twin::InputError(scenario.source_path, 0, "--agent",
-                           "no human named '" + *agent + "' (only a human has an eye); expected one of: " +
-                               names(humans));
+    throw twin::InputError(
+        scenario.source_path, 0, "--agent",
+        "no human named '" + *agent + "' (only a human has an eye); expected one of: " + names(humans));
   }
   const twin::ObjectSpec* spec = scene.findObject(*object);
   if (!spec) {
@@ -102,9 +102,7 @@ int visibilityCommand(const std::vector<std::string>& raw) {
     const twin::ColorImage image = renderer.renderColor(items, picture);
     try {
       twin::writePng(*png, image);
-    } catch (const std::runtime_error& e) {
-      throw twin::InputError(*png, 0, "--png", e.what());
-    }
+    } catch (const std::runtime_error& e) { throw twin::InputError(*png, 0, "--png", e.what()); }
   }
 
   if (args.has("--json")) {
@@ -123,8 +121,8 @@ int visibilityCommand(const std::vector<std::string>& raw) {
     j["object"] = *object;
     std::cout << j.dump(2) << "\n";
   } else {
-    std::printf("%s seen by %s (%dx%d px, %.0f° vertical field of view)\n", object->c_str(), agent->c_str(),
-                eye.width, eye.height, degrees(eye.vertical_fov));
+    std::printf("%s seen by %s (%dx%d px, %.0f° vertical field of view)\n", object->c_str(), agent->c_str(), eye.width,
+                eye.height, degrees(eye.vertical_fov));
     std::printf("score %.6f (%lld of %lld px)\n", vs.score, static_cast<long long>(vs.object_pixels),
                 static_cast<long long>(vs.fov_pixels));
     std::printf("visible_fraction %.4f (%lld of %lld px unoccluded)\n", vs.visible_fraction,

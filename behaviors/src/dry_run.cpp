@@ -24,14 +24,15 @@ DryRunReport dryRun(const twin::World& belief, const planner::Plan& plan, const 
   hw::TwinDriver clone(sceneAsBelieved(belief), options.twin);
   const PlanExecution executed = executePlan(clone, plan);
   if (!executed.ok()) {
-    const bool collision = executed.status.code == hw::ErrorCode::aborted &&
-                           executed.status.message.rfind("collision", 0) == 0;
+    const bool collision =
+        executed.status.code == hw::ErrorCode::aborted && executed.status.message.rfind("collision", 0) == 0;
     r.violation = std::string(collision ? "collision: " : "execution: ") + executed.reason();
     return finish();
   }
   // The clone's own world stands in for what a perception pass over the
   // clone would report: it is the twin, not the real scene.
-  const PlacementCheck check = checkPlacement(clone.simulatedWorld(), plan, executed.before_release, options.tolerances);
+  const PlacementCheck check =
+      checkPlacement(clone.simulatedWorld(), plan, executed.before_release, options.tolerances);
   r.settle_motion = check.settle_motion;
   r.position_error = check.position_error;
   r.rested_on = check.rested_on;

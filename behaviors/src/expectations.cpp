@@ -47,18 +47,23 @@ void checkPivots(const twin::ObjectExpectation& e, const RunReport& report, std:
     }
     double worst = 0.0;
     for (const auto& p : pivots) worst = std::max(worst, measure(p));
-    results.push_back({e.object, check, worst <= limit,
-                       "worst over " + std::to_string(pivots.size()) + " pivot(s) " + format(worst) + ", limit " +
-                           format(limit)});
+    results.push_back(
+        {e.object, check, worst <= limit,
+         "worst over " + std::to_string(pivots.size()) + " pivot(s) " + format(worst) + ", limit " + format(limit)});
   };
   if (e.max_turn_error) {
-    add("max_turn_error", [](const PivotOutcome& p) { return std::abs(std::remainder(p.observed_angle - p.planned_angle, 2 * M_PI)); },
+    add(
+        "max_turn_error",
+        [](const PivotOutcome& p) { return std::abs(std::remainder(p.observed_angle - p.planned_angle, 2 * M_PI)); },
         *e.max_turn_error, degrees);
   }
   if (e.max_pivot_motion) {
-    add("max_pivot_motion", [](const PivotOutcome& p) { return p.pivot_motion; }, *e.max_pivot_motion, metres);
+    add(
+        "max_pivot_motion", [](const PivotOutcome& p) { return p.pivot_motion; }, *e.max_pivot_motion, metres);
   }
-  if (e.max_tilt) add("max_tilt", [](const PivotOutcome& p) { return p.tilt; }, *e.max_tilt, degrees);
+  if (e.max_tilt)
+    add(
+        "max_tilt", [](const PivotOutcome& p) { return p.tilt; }, *e.max_tilt, degrees);
 }
 
 }  // namespace
@@ -84,8 +89,8 @@ std::vector<ExpectationResult> checkExpectations(const twin::Expectations& expec
       const bool any = e.on_support == "any";
       const bool passed = top && (any || top->body == twin::supportBody(e.on_support));
       results.push_back({e.object, "on_support", passed,
-                         top ? "rests on " + top->body : "rests on no support (bottom at z = " +
-                                                             metres(world.objectBottomZ(e.object)) + ")"});
+                         top ? "rests on " + top->body
+                             : "rests on no support (bottom at z = " + metres(world.objectBottomZ(e.object)) + ")"});
     }
     if (!e.reachable_by.empty()) {
       const twin::HumanSpec* h = scene.findHuman(e.reachable_by);

@@ -23,14 +23,10 @@ twin::HumanSpec humanNow(const twin::World& world, const twin::HumanSpec& human)
 
 planner::EffortLevel levelOf(twin::SeeEffort effort) {
   switch (effort) {
-    case twin::SeeEffort::none:
-      return planner::EffortLevel::none;
-    case twin::SeeEffort::head:
-      return planner::EffortLevel::arm_or_head;
-    case twin::SeeEffort::torso:
-      return planner::EffortLevel::torso;
-    case twin::SeeEffort::whole_body:
-      return planner::EffortLevel::whole_body;
+    case twin::SeeEffort::none: return planner::EffortLevel::none;
+    case twin::SeeEffort::head: return planner::EffortLevel::arm_or_head;
+    case twin::SeeEffort::torso: return planner::EffortLevel::torso;
+    case twin::SeeEffort::whole_body: return planner::EffortLevel::whole_body;
   }
   return planner::EffortLevel::none;
 }
@@ -76,8 +72,9 @@ void checkFacesEye(const twin::ObjectExpectation& e, const twin::World& world, E
   }
   const planner::AlignmentAngles a = planner::objectAlignment(object, X_W_object, X_W_eye);
   char text[192];
-  std::snprintf(text, sizeof text, "front %.1f deg, top %.1f deg from %s's eye, limits %.0f/%.0f", degrees(a.front_angle),
-                degrees(a.top_angle), h->name.c_str(), degrees(e.max_front_angle), degrees(e.max_top_angle));
+  std::snprintf(text, sizeof text, "front %.1f deg, top %.1f deg from %s's eye, limits %.0f/%.0f",
+                degrees(a.front_angle), degrees(a.top_angle), h->name.c_str(), degrees(e.max_front_angle),
+                degrees(e.max_top_angle));
   std::string detail = text;
   bool passed = a.front_angle <= e.max_front_angle && a.top_angle <= e.max_top_angle;
   try {

@@ -102,7 +102,8 @@ struct RunJournal::Impl {
   class Statement {
    public:
     Statement(const Impl& impl, const std::string& sql) : impl_(impl) {
-      if (sqlite3_prepare_v2(impl.db, sql.c_str(), -1, &st_, nullptr) != SQLITE_OK) impl.fail("cannot read the journal");
+      if (sqlite3_prepare_v2(impl.db, sql.c_str(), -1, &st_, nullptr) != SQLITE_OK)
+        impl.fail("cannot read the journal");
     }
     ~Statement() { sqlite3_finalize(st_); }
     Statement(const Statement&) = delete;
@@ -154,9 +155,7 @@ struct RunJournal::Impl {
     bool tables = false;
     try {
       tables = hasTable("meta") || hasTable("runs");
-    } catch (const JournalError&) {
-      fail("not a tandem run journal");
-    }
+    } catch (const JournalError&) { fail("not a tandem run journal"); }
     if (!tables) {
       Statement any(*this, "SELECT count(*) FROM sqlite_master");
       any.step();
@@ -181,7 +180,8 @@ struct RunJournal::Impl {
     if (found != kSchema) {
       throw JournalError(path + ": not a tandem run journal (schema '" + found + "', expected '" + kSchema + "')");
     }
-    if (!hasTable("runs") || !hasTable("steps")) throw JournalError(path + ": not a tandem run journal (tables missing)");
+    if (!hasTable("runs") || !hasTable("steps"))
+      throw JournalError(path + ": not a tandem run journal (tables missing)");
   }
 
   std::int64_t insertRun(const JournalRun& run) {
@@ -289,9 +289,7 @@ std::vector<JournalStep> RunJournal::steps(std::int64_t run) const {
     s.object = text(r, 2);
     try {
       s.state = stepStateFromString(text(r, 3));
-    } catch (const JournalError& e) {
-      throw JournalError(impl_->path + ": " + e.what());
-    }
+    } catch (const JournalError& e) { throw JournalError(impl_->path + ": " + e.what()); }
     s.reason = text(r, 4);
     s.attempts = sqlite3_column_int(r, 5);
     s.plan = text(r, 6);
@@ -305,7 +303,8 @@ std::vector<JournalStep> RunJournal::steps(std::int64_t run) const {
 }
 
 std::optional<JournalRun> RunJournal::newestInterruptedRun() const {
-  Impl::Statement st(*impl_, std::string(kRunColumns) + "WHERE status IN ('running', 'failed') ORDER BY id DESC LIMIT 1");
+  Impl::Statement st(*impl_,
+                     std::string(kRunColumns) + "WHERE status IN ('running', 'failed') ORDER BY id DESC LIMIT 1");
   if (!st.step()) return std::nullopt;
   return impl_->readRun(st.get());
 }

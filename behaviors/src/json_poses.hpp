@@ -29,10 +29,10 @@ inline twin::Pose poseFrom(const nlohmann::json& j) {
   const auto& q = j.at("quat_wxyz");
   twin::Pose X = twin::Pose::Identity();
   X.translation() = Eigen::Vector3d(t.at(0).get<double>(), t.at(1).get<double>(), t.at(2).get<double>());
-  X.linear() = Eigen::Quaterniond(q.at(0).get<double>(), q.at(1).get<double>(), q.at(2).get<double>(),
-                                  q.at(3).get<double>())
-                   .normalized()
-                   .toRotationMatrix();
+  X.linear() =
+      Eigen::Quaterniond(q.at(0).get<double>(), q.at(1).get<double>(), q.at(2).get<double>(), q.at(3).get<double>())
+          .normalized()
+          .toRotationMatrix();
   return X;
 }
 

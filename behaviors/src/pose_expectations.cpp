@@ -50,8 +50,8 @@ void checkPoseAndHold(const twin::ObjectExpectation& e, const twin::World& world
   const std::optional<std::string> held = world.heldObject();
   const bool is_held = held && *held == e.object;
   if (e.held) {
-    results.push_back({e.object, "held", is_held == *e.held,
-                       heldText(held) + ", expected " + (*e.held ? "held" : "not held")});
+    results.push_back(
+        {e.object, "held", is_held == *e.held, heldText(held) + ", expected " + (*e.held ? "held" : "not held")});
   }
   if (!e.min_grasp_offset && !e.max_grasp_offset) return;
   if (!is_held) {

@@ -15,10 +15,10 @@ namespace tandem::behaviors {
 
 namespace {
 
-using nlohmann::json;
 using json_io::pose;
 using json_io::poses;
 using json_io::vec;
+using nlohmann::json;
 
 json stage(const planner::StageReport& s) {
   json j = {{"name", s.name}, {"in", s.in}, {"out", s.out}, {"ms", s.ms}};
@@ -45,8 +45,14 @@ json objectStates(const std::map<std::string, twin::Pose>& poses_W, const std::m
 }
 
 json step(const StepReport& s, const std::map<std::string, ObjectAxes>& axes) {
-  json j = {{"index", s.index}, {"task", s.task},       {"object", s.object},   {"agent", s.agent},
-            {"status", toString(s.status)}, {"reason", s.reason}, {"plan_ms", s.plan_ms}, {"execute_ms", s.execute_ms}};
+  json j = {{"index", s.index},
+            {"task", s.task},
+            {"object", s.object},
+            {"agent", s.agent},
+            {"status", toString(s.status)},
+            {"reason", s.reason},
+            {"plan_ms", s.plan_ms},
+            {"execute_ms", s.execute_ms}};
   j["stages"] = json::array();
   for (const auto& st : s.stages) j["stages"].push_back(stage(st));
   j["plan"] = json_io::planJson(s);
@@ -85,8 +91,8 @@ json step(const StepReport& s, const std::map<std::string, ObjectAxes>& axes) {
 }
 
 json reportToJson(const RunReport& r) {
-  json j = {{"scenario", r.scenario}, {"seed", r.seed}, {"success", r.success},
-            {"expectations_met", r.expectations_met}};
+  json j = {
+      {"scenario", r.scenario}, {"seed", r.seed}, {"success", r.success}, {"expectations_met", r.expectations_met}};
   j["steps"] = json::array();
   for (const auto& s : r.steps) j["steps"].push_back(step(s, r.object_axes));
   j["world_initial"] = {{"objects", objectStates(r.world_initial, r.object_axes)}};
@@ -128,7 +134,8 @@ std::string reportHtml(const RunReport& r) {
   std::ostringstream h;
   h << "<!doctype html><html><head><meta charset=\"utf-8\"><title>tandem: " << escapeHtml(r.scenario)
     << "</title><style>body{font-family:sans-serif;margin:2em}td,th{padding:4px 8px;text-align:left}"
-       ".succeeded{color:#070}.failed{color:#b00}.skipped{color:#a60}.warning{color:#a60;font-weight:bold}img{max-width:480px}</style></head><body>";
+       ".succeeded{color:#070}.failed{color:#b00}.skipped{color:#a60}.warning{color:#a60;font-weight:bold}img{max-"
+       "width:480px}</style></head><body>";
   h << "<h1>" << escapeHtml(r.scenario) << "</h1><p>seed " << r.seed << " — run "
     << (r.success ? "succeeded" : "failed") << ", expectations " << (r.expectations_met ? "met" : "not met") << "</p>";
   for (const auto& s : r.steps) {
@@ -141,15 +148,16 @@ std::string reportHtml(const RunReport& r) {
     if (s.fallback_used > 0) h << "<p>succeeded with fallback " << s.fallback_used << "</p>";
     if (s.dry_run) {
       h << "<p>twin-first dry run: <span class=\"" << (s.dry_run->passed ? "succeeded\">passed" : "failed\">failed")
-        << "</span> in " << s.dry_run->ms << " ms" << (s.dry_run->passed ? "" : " — ") << escapeHtml(s.dry_run->violation)
-        << "</p>";
+        << "</span> in " << s.dry_run->ms << " ms" << (s.dry_run->passed ? "" : " — ")
+        << escapeHtml(s.dry_run->violation) << "</p>";
     }
     if (s.divergence) {
       h << "<p class=\"warning\">warning: joint " << escapeHtml(s.divergence->joint) << " diverged "
         << s.divergence->max_divergence << " rad from the plan at t = " << s.divergence->time << " s of '"
         << escapeHtml(s.divergence->action) << "' (tolerance " << s.divergence->tolerance << " rad)</p>";
     }
-    if (!s.image.empty()) h << "<img src=\"" << escapeHtml(s.image) << "\" alt=\"the human's view after step " << s.index << "\">";
+    if (!s.image.empty())
+      h << "<img src=\"" << escapeHtml(s.image) << "\" alt=\"the human's view after step " << s.index << "\">";
     h << "<table><tr><th>stage</th><th>in</th><th>out</th><th>ms</th></tr>";
     for (const auto& st : s.stages) {
       h << "<tr><td>" << escapeHtml(st.name) << "</td><td>" << st.in << "</td><td>" << st.out << "</td><td>" << st.ms

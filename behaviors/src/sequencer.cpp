@@ -77,7 +77,8 @@ Sequencer::Sequencer(const twin::Scenario& scenario, hw::Driver& driver, Sequenc
       planner_(scenario.scene, options_.planner),
       requests_(makeTaskRequests(scenario)),
       belief_(std::make_unique<twin::World>(scenario.scene)) {
-  for (std::size_t i = 0; i < scenario.sequence.size(); ++i) fallback_requests_.push_back(makeFallbackRequests(scenario, i));
+  for (std::size_t i = 0; i < scenario.sequence.size(); ++i)
+    fallback_requests_.push_back(makeFallbackRequests(scenario, i));
 }
 
 Sequencer::Sequencer(const twin::Scenario& scenario, hw::Driver& driver, planner::PlannerOptions options)
@@ -198,9 +199,8 @@ bool Sequencer::attempt(const twin::StepSpec& spec, const planner::TaskRequest& 
   DivergenceMonitor monitor(options_.divergence_tolerance);
   const auto t_exec = Clock::now();
   const PlanExecution executed =
-      executePlan(driver_, plan, [&](const twin::JointTrajectory& t, const std::string& action) {
-        return monitor.watch(t, action);
-      });
+      executePlan(driver_, plan,
+                  [&](const twin::JointTrajectory& t, const std::string& action) { return monitor.watch(t, action); });
   r.execute_ms = msSince(t_exec);
   r.divergence = monitor.warning();
   r.reason = executed.reason();

@@ -29,7 +29,8 @@ const std::map<std::string, ParamField>& makeAccessibleFields() {
       {"approach_distance", {[](R& r, double v) { r.make_accessible.motion.approach_distance = v; }, 0.0, 0.5}},
       {"lift_height", {[](R& r, double v) { r.make_accessible.motion.lift_height = v; }, 0.0, 0.5}},
       {"velocity_scale", {[](R& r, double v) { r.make_accessible.motion.velocity_scale = v; }, 0.01, 1.0}},
-      {"max_grasps", {[](R& r, double v) { r.make_accessible.motion.max_grasps = static_cast<std::size_t>(v); }, 1, 1e4}},
+      {"max_grasps",
+       {[](R& r, double v) { r.make_accessible.motion.max_grasps = static_cast<std::size_t>(v); }, 1, 1e4}},
   };
   return fields;
 }
@@ -82,8 +83,9 @@ const std::map<std::string, ParamField>& placeFields() {
 const std::map<std::string, ParamField>& hideFields() {
   using R = planner::TaskRequest;
   static const std::map<std::string, ParamField> fields = {
-      {"effort", {[](R& r, double v) { r.hide.effort = static_cast<planner::EffortLevel>(static_cast<int>(v)); }, 0,
-                  static_cast<double>(planner::kEffortLevelCount - 1)}},
+      {"effort",
+       {[](R& r, double v) { r.hide.effort = static_cast<planner::EffortLevel>(static_cast<int>(v)); }, 0,
+        static_cast<double>(planner::kEffortLevelCount - 1)}},
       {"grid_step", {[](R& r, double v) { r.hide.grid_step = v; }, 0.005, 1.0}},
       {"edge_margin", {[](R& r, double v) { r.hide.edge_margin = v; }, 0.0, 0.5}},
       {"min_clearance", {[](R& r, double v) { r.hide.min_clearance = v; }, 0.0, 1.0}},
@@ -117,7 +119,8 @@ std::map<std::string, ParamField> holdFields(planner::ShowParams& (*hold)(planne
       {"above_eye", {[hold](R& r, double v) { hold(r).above_eye = v; }, 0.0, 1.0}},
       {"robot_reach", {[hold](R& r, double v) { hold(r).robot_reach = v; }, 0.1, 3.0}},
       {"max_places", {[hold](R& r, double v) { hold(r).max_places = static_cast<std::size_t>(v); }, 1, 1e4}},
-      {"max_orientations", {[hold](R& r, double v) { hold(r).max_orientations = static_cast<std::size_t>(v); }, 1, 1e4}},
+      {"max_orientations",
+       {[hold](R& r, double v) { hold(r).max_orientations = static_cast<std::size_t>(v); }, 1, 1e4}},
       {"max_feasible", {[hold](R& r, double v) { hold(r).max_feasible = static_cast<std::size_t>(v); }, 1, 1e3}},
       {"approach_distance", {[hold](R& r, double v) { hold(r).motion.approach_distance = v; }, 0.0, 0.5}},
       {"lift_height", {[hold](R& r, double v) { hold(r).motion.lift_height = v; }, 0.0, 0.5}},
@@ -240,10 +243,10 @@ std::vector<planner::TaskRequest> makeFallbackRequests(const twin::Scenario& sce
   const twin::StepSpec& step = scenario.sequence.at(index);
   std::vector<planner::TaskRequest> all;
   for (std::size_t k = 0; k < step.fallback.size(); ++k) {
-    all.push_back(makeTaskRequest(
-        scenario, step.fallback[k],
-        "sequence[" + std::to_string(index) + "].on_failure.fallback[" + std::to_string(k) + "]",
-        scenario.seed + index + kFallbackStream * (k + 1)));
+    all.push_back(
+        makeTaskRequest(scenario, step.fallback[k],
+                        "sequence[" + std::to_string(index) + "].on_failure.fallback[" + std::to_string(k) + "]",
+                        scenario.seed + index + kFallbackStream * (k + 1)));
   }
   return all;
 }

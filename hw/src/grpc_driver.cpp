@@ -83,8 +83,8 @@ struct GrpcDriver::Impl {
   }
 
   Status unreachable() const {
-    return Status::failure(ErrorCode::disconnected, "cannot reach the robot at " + url + " within " +
-                                                        formatSeconds(options.call_deadline));
+    return Status::failure(ErrorCode::disconnected,
+                           "cannot reach the robot at " + url + " within " + formatSeconds(options.call_deadline));
   }
 
   /// A unary call with call_deadline. Reads (`idempotent`) are retried after
@@ -111,9 +111,8 @@ struct GrpcDriver::Impl {
 
   Status fetchInfo() const {
     v1::RobotInfo reply;
-    const Status s = unary("GetInfo", true, [&](grpc::ClientContext& c) {
-      return stub->GetInfo(&c, v1::GetInfoRequest{}, &reply);
-    });
+    const Status s =
+        unary("GetInfo", true, [&](grpc::ClientContext& c) { return stub->GetInfo(&c, v1::GetInfoRequest{}, &reply); });
     const std::lock_guard lock(info_mutex);
     info_status = s;
     if (s.ok()) info = proto::fromProto(reply);
@@ -178,9 +177,8 @@ Status GrpcDriver::infoStatus() const {
 ObserveResult GrpcDriver::observe() {
   v1::Observation reply;
   ObserveResult r;
-  r.status = impl_->unary("Observe", true, [&](grpc::ClientContext& c) {
-    return impl_->stub->Observe(&c, v1::ObserveRequest{}, &reply);
-  });
+  r.status = impl_->unary(
+      "Observe", true, [&](grpc::ClientContext& c) { return impl_->stub->Observe(&c, v1::ObserveRequest{}, &reply); });
   if (r.status.ok()) r.observation = proto::fromProto(reply);
   return r;
 }
@@ -285,7 +283,8 @@ Status GrpcDriver::execute(const twin::JointTrajectory& t, const FeedbackFn& fee
   watchdog.join();
   const grpc::Status status = reader->Finish();
 
-  if (cancelled_by_us) return Status::failure(ErrorCode::aborted, "cancelled by the client; the robot was told to stop");
+  if (cancelled_by_us)
+    return Status::failure(ErrorCode::aborted, "cancelled by the client; the robot was told to stop");
   if (stalled) {
     return Status::failure(ErrorCode::timeout, "no feedback from the robot for " + formatSeconds(o.feedback_timeout) +
                                                    "; the call was cancelled so that it stops");

@@ -24,7 +24,9 @@ constexpr double kPollPeriod = 0.002;
 
 grpc::Status invalid(const std::string& why) { return {grpc::StatusCode::INVALID_ARGUMENT, why}; }
 
-Clock::duration seconds(double s) { return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)); }
+Clock::duration seconds(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
 
 /// The commanded positions at `time` (s), linear between the points.
 Eigen::VectorXd desiredAt(const twin::JointTrajectory& t, double time) {
@@ -38,9 +40,8 @@ Eigen::VectorXd desiredAt(const twin::JointTrajectory& t, double time) {
 }
 
 /// The first joint of `tolerances` whose |actual − desired| exceeds its bound.
-std::optional<std::string> violation(const std::map<std::string, double>& tolerances,
-                                     const twin::JointTrajectory& t, const Eigen::VectorXd& desired,
-                                     const twin::JointPositions& actual) {
+std::optional<std::string> violation(const std::map<std::string, double>& tolerances, const twin::JointTrajectory& t,
+                                     const Eigen::VectorXd& desired, const twin::JointPositions& actual) {
   for (std::size_t j = 0; j < t.joint_names.size(); ++j) {
     const auto tol = tolerances.find(t.joint_names[j]);
     if (tol == tolerances.end() || tol->second == 0.0) continue;
@@ -65,12 +66,13 @@ std::map<std::string, double> toleranceMap(const google::protobuf::RepeatedPtrFi
 RobotService::RobotService(const twin::Scene& scene, const TwinServerOptions& options)
     : options_(options),
       humans_(scene.humans),
-      driver_(scene, [&] {
-        TwinDriverOptions d = options.driver;
-        d.release_slip_distance = options.faults.slip_distance;
-        d.release_slip_azimuth = options.faults.slip_azimuth;
-        return d;
-      }()),
+      driver_(scene,
+              [&] {
+                TwinDriverOptions d = options.driver;
+                d.release_slip_distance = options.faults.slip_distance;
+                d.release_slip_azimuth = options.faults.slip_azimuth;
+                return d;
+              }()),
       rng_(options.faults.noise_seed) {
   info_ = driver_.info();
   info_.name = "tandem twin server";
@@ -142,8 +144,8 @@ grpc::Status RobotService::StreamState(grpc::ServerContext* context, const v1::S
 grpc::Status RobotService::checkTolerances(const google::protobuf::RepeatedPtrField<v1::JointTolerance>& tolerances,
                                            const char* which) const {
   for (const auto& t : tolerances) {
-    const bool known = std::any_of(info_.joints.begin(), info_.joints.end(),
-                                   [&](const JointInfo& j) { return j.name == t.name(); });
+    const bool known =
+        std::any_of(info_.joints.begin(), info_.joints.end(), [&](const JointInfo& j) { return j.name == t.name(); });
     if (!known) return invalid(std::string(which) + " names an unknown joint '" + t.name() + "'");
     if (!std::isfinite(t.position()) || t.position() < 0.0) {
       return invalid(std::string(which) + " of " + t.name() + " must be finite and >= 0, got " +
@@ -195,7 +197,8 @@ grpc::Status RobotService::ExecuteTrajectory(grpc::ServerContext* context, const
       return;
     }
     if (options_.time_scale > 0.0) {
-      std::this_thread::sleep_until(start + seconds((f.time_from_start - t.time_from_start.front()) / options_.time_scale));
+      std::this_thread::sleep_until(start +
+                                    seconds((f.time_from_start - t.time_from_start.front()) / options_.time_scale));
     }
     if (context->IsCancelled() || shutting_down_.load()) {
       client_gone = true;
@@ -289,8 +292,7 @@ grpc::Status RobotService::Gripper(grpc::ServerContext* context, const v1::Gripp
   return grpc::Status::OK;
 }
 
-grpc::Status RobotService::Observe(grpc::ServerContext* context, const v1::ObserveRequest*,
-                                   v1::Observation* response) {
+grpc::Status RobotService::Observe(grpc::ServerContext* context, const v1::ObserveRequest*, v1::Observation* response) {
   if (grpc::Status s = admit(context); !s.ok()) return s;
   const std::lock_guard lock(driver_mutex_);
   twin::Observation o = driver_.observe().observation;
@@ -300,7 +302,8 @@ grpc::Status RobotService::Observe(grpc::ServerContext* context, const v1::Obser
   }
   proto::toProto(o, response);
   for (auto& h : *response->mutable_humans()) {
-    const auto spec = std::find_if(humans_.begin(), humans_.end(), [&](const twin::HumanSpec& s) { return s.name == h.name(); });
+    const auto spec =
+        std::find_if(humans_.begin(), humans_.end(), [&](const twin::HumanSpec& s) { return s.name == h.name(); });
     if (spec == humans_.end()) continue;
     twin::HumanSpec seen = *spec;
     seen.pose = o.humans.at(h.name());

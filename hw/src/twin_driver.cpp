@@ -124,7 +124,8 @@ Status TwinDriver::execute(const twin::JointTrajectory& t, const FeedbackFn& fee
     const auto contacts = world_->robotContacts(-options_.collision_abort_depth);
     if (!contacts.empty()) {
       return Status::failure(ErrorCode::aborted, "collision between " + contacts.front().body_a + " and " +
-                                                     contacts.front().body_b + " at t = " + std::to_string(time) + " s");
+                                                     contacts.front().body_b + " at t = " + std::to_string(time) +
+                                                     " s");
     }
     if (feedback) feedback({time, world_->jointPositions()});
   }

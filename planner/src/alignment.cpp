@@ -41,8 +41,8 @@ AlignmentAngles alignmentAngles(const Eigen::Vector3d& p_W, const Eigen::Vector3
 
 AlignmentAngles objectAlignment(const twin::ObjectSpec& object, const twin::Pose& X_W_object,
                                 const twin::Pose& X_W_eye) {
-  return alignmentAngles(X_W_object.translation(), X_W_object.linear() * object.front,
-                         X_W_object.linear() * object.top, X_W_eye);
+  return alignmentAngles(X_W_object.translation(), X_W_object.linear() * object.front, X_W_object.linear() * object.top,
+                         X_W_eye);
 }
 
 AlignmentAngles wristAlignment(const twin::Pose& X_W_wrist, const twin::Pose& X_W_eye, const WristAxes& axes) {

@@ -10,16 +10,11 @@ namespace tandem::planner {
 
 const char* toString(CartesianStatus status) {
   switch (status) {
-    case CartesianStatus::success:
-      return "success";
-    case CartesianStatus::ik_failed:
-      return "ik_failed";
-    case CartesianStatus::joint_jump:
-      return "joint_jump";
-    case CartesianStatus::deviation:
-      return "deviation";
-    case CartesianStatus::collision:
-      return "collision";
+    case CartesianStatus::success: return "success";
+    case CartesianStatus::ik_failed: return "ik_failed";
+    case CartesianStatus::joint_jump: return "joint_jump";
+    case CartesianStatus::deviation: return "deviation";
+    case CartesianStatus::collision: return "collision";
   }
   return "?";
 }

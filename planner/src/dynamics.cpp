@@ -69,9 +69,7 @@ StaticTerms staticTerms(const RobotData& data, const RobotModel& model, const Ei
 /// segment's entry to its leader's).
 Eigen::VectorXd toJoints(const RobotModel& model, const Eigen::VectorXd& tau_s) {
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(model.dof());
-  for (int s = 0; s < model.segments(); ++s) {
-    tau(model.segmentJoint(s)) += model.segmentMultiplier(s) * tau_s(s);
-  }
+  for (int s = 0; s < model.segments(); ++s) { tau(model.segmentJoint(s)) += model.segmentMultiplier(s) * tau_s(s); }
   return tau;
 }
 
@@ -93,9 +91,8 @@ Eigen::VectorXd bodyMasses(const RobotModel& model) {
 }
 
 /// The payload as a 1 kg point on the last body, at the payload COM.
-StaticTerms unitPayloadTerms(const RobotModel& model, const RobotData& data,
-                             const Eigen::Vector3d& com_in_tool, const Eigen::Vector3d& f,
-                             bool derivative) {
+StaticTerms unitPayloadTerms(const RobotModel& model, const RobotData& data, const Eigen::Vector3d& com_in_tool,
+                             const Eigen::Vector3d& f, bool derivative) {
   const int n = model.segments();
   Eigen::VectorXd m = Eigen::VectorXd::Zero(n);
   Eigen::Matrix3Xd c = Eigen::Matrix3Xd::Zero(3, n);
@@ -116,8 +113,7 @@ struct MarginTerms {
 MarginTerms marginTerms(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q,
                         const PayloadMarginOptions& o, bool derivative) {
   if (!(o.min_loading >= 0.0)) {
-    throw std::invalid_argument("payloadMargin: min_loading must be >= 0, got " +
-                                std::to_string(o.min_loading));
+    throw std::invalid_argument("payloadMargin: min_loading must be >= 0, got " + std::to_string(o.min_loading));
   }
   model.forwardKinematics(q, data, /*jacobian=*/false);
   const Eigen::Vector3d f = -o.gravity;
@@ -163,8 +159,8 @@ MarginTerms marginTerms(const RobotModel& model, RobotData& data, const Eigen::V
 
 void checkJoint(const RobotModel& model, int joint, const char* what) {
   if (joint < 0 || joint >= model.dof()) {
-    throw std::invalid_argument(std::string(what) + ": joint index " + std::to_string(joint) +
-                                " is out of range [0, " + std::to_string(model.dof()) + ")");
+    throw std::invalid_argument(std::string(what) + ": joint index " + std::to_string(joint) + " is out of range [0, " +
+                                std::to_string(model.dof()) + ")");
   }
 }
 
@@ -185,8 +181,8 @@ Eigen::VectorXd gravityTorques(const RobotModel& model, RobotData& data, const E
   return toJoints(model, staticTerms(data, model, bodyMasses(model), data.com, -gravity, false).tau);
 }
 
-Eigen::MatrixXd gravityTorqueDerivative(const RobotModel& model, RobotData& data,
-                                        const Eigen::VectorXd& q, const Eigen::Vector3d& gravity) {
+Eigen::MatrixXd gravityTorqueDerivative(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q,
+                                        const Eigen::Vector3d& gravity) {
   model.forwardKinematics(q, data, /*jacobian=*/false);
   return toJoints(model, staticTerms(data, model, bodyMasses(model), data.com, -gravity, true).H);
 }
@@ -206,8 +202,7 @@ PayloadMargin payloadMargin(const RobotModel& model, RobotData& data, const Eige
   return marginTerms(model, data, q, options, false).margin;
 }
 
-PayloadMarginGradient payloadMarginGradient(const RobotModel& model, RobotData& data,
-                                            const Eigen::VectorXd& q,
+PayloadMarginGradient payloadMarginGradient(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q,
                                             const PayloadMarginOptions& options) {
   MarginTerms t = marginTerms(model, data, q, options, true);
   PayloadMarginGradient out;
@@ -224,8 +219,8 @@ PayloadMarginGradient payloadMarginGradient(const RobotModel& model, RobotData& 
   return out;
 }
 
-Eigen::VectorXd payloadMarginStep(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q,
-                                  double step, const PayloadMarginOptions& options) {
+Eigen::VectorXd payloadMarginStep(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q, double step,
+                                  const PayloadMarginOptions& options) {
   if (!(step >= 0.0)) {
     throw std::invalid_argument("payloadMarginStep: step must be >= 0, got " + std::to_string(step));
   }
@@ -233,9 +228,8 @@ Eigen::VectorXd payloadMarginStep(const RobotModel& model, RobotData& data, cons
   return model.chain().clampToLimits(q + step * g.gradient);
 }
 
-JointTorqueCost singleJointTorqueCost(const RobotModel& model, RobotData& data,
-                                      const Eigen::VectorXd& q, int joint, double payload_mass,
-                                      const PayloadMarginOptions& options) {
+JointTorqueCost singleJointTorqueCost(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q, int joint,
+                                      double payload_mass, const PayloadMarginOptions& options) {
   checkJoint(model, joint, "singleJointTorqueCost");
   if (!(payload_mass >= 0.0)) {
     throw std::invalid_argument("singleJointTorqueCost: payload_mass must be >= 0 kg, got " +

@@ -26,7 +26,8 @@ void checkArguments(const twin::TriangleMesh& mesh, const Eigen::Vector3d& com, 
   if (!com.allFinite()) fail("the centre of mass is not finite");
   for (const auto& t : mesh.triangles) {
     for (int k = 0; k < 3; ++k) {
-      if (t[k] < 0 || static_cast<std::size_t>(t[k]) >= mesh.vertices.size()) fail("a triangle indexes a missing vertex");
+      if (t[k] < 0 || static_cast<std::size_t>(t[k]) >= mesh.vertices.size())
+        fail("a triangle indexes a missing vertex");
     }
   }
   if (!(g.max_opening > 0.0) || g.min_opening < 0.0 || g.min_opening > g.max_opening) {
@@ -89,8 +90,8 @@ std::vector<GripperGrasp> computeGripperGrasps(const twin::TriangleMesh& mesh, c
   const double max_width = gripper.max_opening - options.clearance;
 
   std::vector<GripperGrasp> candidates;
-  for (const auto& contact : detail::sampleAntipodalContacts(bvh, mesh, options.surface_samples, options.friction,
-                                                             options.seed)) {
+  for (const auto& contact :
+       detail::sampleAntipodalContacts(bvh, mesh, options.surface_samples, options.friction, options.seed)) {
     if (contact.width < gripper.min_opening || contact.width > max_width) continue;
     const double com_distance = (contact.centre - com).norm();
     const double score = options.antipodal_weight * contact.quality +

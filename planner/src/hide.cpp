@@ -74,9 +74,14 @@ std::string fraction(double f) {
 class HideSearch {
  public:
   HideSearch(HideContext& ctx, const MightabilityMap& map)
-      : ctx_(ctx), P_(ctx.request.hide), world_(ctx.motion.checker.world()),
-        X_start_(world_.objectPose(ctx.object.name)), robot_bodies_(world_.robotBodyNames()),
-        tops_(world_.supportTops()), scene_(world_.drawList()), eye_(eyeCamera(ctx.human)),
+      : ctx_(ctx),
+        P_(ctx.request.hide),
+        world_(ctx.motion.checker.world()),
+        X_start_(world_.objectPose(ctx.object.name)),
+        robot_bodies_(world_.robotBodyNames()),
+        tops_(world_.supportTops()),
+        scene_(world_.drawList()),
+        eye_(eyeCamera(ctx.human)),
         target_(visibilityTarget(world_.scene(), ctx.object.name)),
         checks_(ctx.motion, ctx.knowledge, P_.motion.max_grasps) {
     const int yaw_count = std::max(1, static_cast<int>(std::lround(2 * M_PI / P_.yaw_step)));
@@ -111,7 +116,8 @@ class HideSearch {
       std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
         const auto sa = see[static_cast<std::size_t>(a)], sb = see[static_cast<std::size_t>(b)];
         if (sa != sb) return sa > sb;  // kNever (0xFF) first
-        return (places_[static_cast<std::size_t>(a)].xy - base).norm() < (places_[static_cast<std::size_t>(b)].xy - base).norm();
+        return (places_[static_cast<std::size_t>(a)].xy - base).norm() <
+               (places_[static_cast<std::size_t>(b)].xy - base).norm();
       });
     }
   }
@@ -146,7 +152,8 @@ class HideSearch {
     hidden.check = [this, human](const HideCandidate& c, std::size_t) -> Rejection {
       if (unseen(c)) return keep;
       const std::uint8_t see = see_[placementIndex(c)][static_cast<std::size_t>(c.place)];
-      return "is seen by " + human + " at effort " + std::string(effortName(Ability::see, static_cast<EffortLevel>(see)));
+      return "is seen by " + human + " at effort " +
+             std::string(effortName(Ability::see, static_cast<EffortLevel>(see)));
     };
     hidden.subject = "place on " + supports;
     t.stages.push_back(hidden);
@@ -254,7 +261,8 @@ class HideSearch {
     std::vector<twin::Pose> poses;
     for (const int p : batch) poses.push_back(pose({c.orientation, p, -1}));
     const std::vector<VisibilityScore> scores = scorer().score(target_, poses, eye_);
-    for (std::size_t i = 0; i < batch.size(); ++i) renders_.emplace(std::pair<int, int>{c.orientation, batch[i]}, scores[i]);
+    for (std::size_t i = 0; i < batch.size(); ++i)
+      renders_.emplace(std::pair<int, int>{c.orientation, batch[i]}, scores[i]);
     return renders_.at(k);
   }
 

@@ -30,12 +30,12 @@ struct HoldCandidate {
 };
 
 struct HoldPoint {
-  Eigen::Vector3d com;                 // world, m: where the object's centre of mass is held
-  EffortLevel effort;                  // the level the point belongs to
-  EffortLevel see;                     // the human's least effort to see it
-  std::optional<EffortLevel> reach;    // and to reach it (nullopt: never)
-  double rank;                         // lower is tried first
-  double shoulder;                     // m, nearest shoulder to the point
+  Eigen::Vector3d com;               // world, m: where the object's centre of mass is held
+  EffortLevel effort;                // the level the point belongs to
+  EffortLevel see;                   // the human's least effort to see it
+  std::optional<EffortLevel> reach;  // and to reach it (nullopt: never)
+  double rank;                       // lower is tried first
+  double shoulder;                   // m, nearest shoulder to the point
 };
 
 Stage<HoldCandidate> stage(const std::string& name, StageKind kind, const std::string& subject) {
@@ -56,8 +56,12 @@ double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 class HoldSearch {
  public:
   HoldSearch(HoldContext& ctx, const HoldTask& task)
-      : ctx_(ctx), task_(task), P_(*task.params), world_(ctx.motion.checker.world()),
-        frames_(twin::humanFrames(ctx.human)), ability_(task.reach ? Ability::reach : Ability::see),
+      : ctx_(ctx),
+        task_(task),
+        P_(*task.params),
+        world_(ctx.motion.checker.world()),
+        frames_(twin::humanFrames(ctx.human)),
+        ability_(task.reach ? Ability::reach : Ability::see),
         levels_(levelsOf(ability_)) {
     buildPoints();
     grasp_order_.reserve(ctx.knowledge.grasps.size());
@@ -90,7 +94,8 @@ class HoldSearch {
     };
     pl.when_empty = std::string("finds no point the human ") + (task_.reach ? "sees and reaches" : "sees") +
                     " at that effort within the robot's reach (" + centimetresText(P_.grid_step) + " grid, " +
-                    centimetresText(P_.min_distance) + " to " + centimetresText(P_.max_distance) + " in front of the eye)";
+                    centimetresText(P_.min_distance) + " to " + centimetresText(P_.max_distance) +
+                    " in front of the eye)";
     t.stages.push_back(pl);
 
     auto po = stage("orientations_PO", StageKind::generator, "hold point of the " + obj);
@@ -105,8 +110,10 @@ class HoldSearch {
     auto align = stage("object_alignment", StageKind::filter, "orientation of the " + obj + " at its hold point");
     align.check = [this](const HoldCandidate& c, std::size_t) -> Rejection {
       const AlignmentAngles a = objectAlignment(ctx_.object, pose(c), frames_.X_W_eye);
-      if (a.front_angle > P_.max_front_angle) return "turns its front more than " + degreesText(P_.max_front_angle) + " from the eye";
-      if (a.top_angle > P_.max_top_angle) return "tilts its top more than " + degreesText(P_.max_top_angle) + " from the eye's up";
+      if (a.front_angle > P_.max_front_angle)
+        return "turns its front more than " + degreesText(P_.max_front_angle) + " from the eye";
+      if (a.top_angle > P_.max_top_angle)
+        return "tilts its top more than " + degreesText(P_.max_top_angle) + " from the eye's up";
       return keep;
     };
     t.stages.push_back(align);
@@ -174,7 +181,8 @@ class HoldSearch {
       t.stages.push_back(vis);
     }
 
-    auto approach = stage("path_approach", StageKind::filter, "hold of the " + obj + " that passed every check at the hold pose");
+    auto approach =
+        stage("path_approach", StageKind::filter, "hold of the " + obj + " that passed every check at the hold pose");
     approach.check = [this](const HoldCandidate& c, std::size_t) { return approachPath(c.grasp); };
     approach.expensive = true;
     t.stages.push_back(approach);
@@ -265,7 +273,8 @@ class HoldSearch {
     MightabilityOptions map_options;
     map_options.ignore = {twin::objectBody(ctx_.object.name)};
     std::optional<MightabilityMap> fresh;
-    const MightabilityMap& map = humanMap(ctx_.kept_maps, ctx_.human.name, ctx_.object.name, world_, map_options, fresh);
+    const MightabilityMap& map =
+        humanMap(ctx_.kept_maps, ctx_.human.name, ctx_.object.name, world_, map_options, fresh);
     const twin::Pose& X_W_eye = frames_.X_W_eye;
     const Eigen::Vector3d eye = X_W_eye.translation();
     Eigen::Vector3d forward = X_W_eye.linear().col(0);
@@ -316,8 +325,7 @@ class HoldSearch {
     std::vector<std::pair<double, int>> keyed;
     keyed.reserve(qs.size());
     for (std::size_t o = 0; o < qs.size(); ++o) {
-      const AlignmentAngles a =
-          objectAlignment(ctx_.object, pose({place, static_cast<int>(o), -1}), frames_.X_W_eye);
+      const AlignmentAngles a = objectAlignment(ctx_.object, pose({place, static_cast<int>(o), -1}), frames_.X_W_eye);
       keyed.emplace_back(a.front_angle + a.top_angle, static_cast<int>(o));
     }
     std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });

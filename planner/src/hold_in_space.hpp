@@ -17,7 +17,7 @@ namespace tandem::planner::detail {
 
 /// What makes show and give differ.
 struct HoldTask {
-  std::string name;                  ///< "show" or "give": Plan::task and the failure wording
+  std::string name;                   ///< "show" or "give": Plan::task and the failure wording
   const ShowParams* params{nullptr};  ///< the hold's parameters
   /// give: the levels are the reach levels, a point's effort the larger of
   /// its see and reach efforts; show: the see levels and efforts.

@@ -29,7 +29,8 @@ void checkArguments(const twin::TriangleMesh& mesh, const Eigen::Vector3d& com, 
   if (!com.allFinite()) fail("the centre of mass is not finite");
   for (const auto& t : mesh.triangles) {
     for (int k = 0; k < 3; ++k) {
-      if (t[k] < 0 || static_cast<std::size_t>(t[k]) >= mesh.vertices.size()) fail("a triangle indexes a missing vertex");
+      if (t[k] < 0 || static_cast<std::size_t>(t[k]) >= mesh.vertices.size())
+        fail("a triangle indexes a missing vertex");
     }
   }
   if (!(h.hand_breadth > 0.0) || !(h.palm_length > 0.0) || !(h.palm_thickness > 0.0) || !(h.finger_length > 0.0) ||
@@ -108,8 +109,8 @@ std::vector<HandGrasp> computeHumanHandGrasps(const twin::TriangleMesh& mesh, co
   const double t_min = 1e-9 * bounds.diagonal().norm();  // m: ignores the ray's own start surface
 
   std::vector<HandGrasp> candidates;
-  for (const auto& contact : detail::sampleAntipodalContacts(bvh, mesh, options.surface_samples, options.friction,
-                                                             options.seed)) {
+  for (const auto& contact :
+       detail::sampleAntipodalContacts(bvh, mesh, options.surface_samples, options.friction, options.seed)) {
     const double width = contact.width;
     const bool power_ok = width >= hand.power_min_aperture && width + c <= hand.power_max_aperture;
     const bool pinch_ok = width >= hand.pinch_min_aperture && width + c <= hand.pinch_max_aperture;

@@ -44,8 +44,8 @@ double hipHeight(const twin::HumanSpec& h, const twin::Anthropometry& t) {
 // hip axis at height `hip`.
 Vector3d moveTorso(const Vector3d& p, double yaw, double lean, double hip) {
   const Vector3d h(0.0, 0.0, hip);
-  const Eigen::Matrix3d R = (Eigen::AngleAxisd(yaw, Vector3d::UnitZ()) * Eigen::AngleAxisd(lean, Vector3d::UnitY()))
-                                .toRotationMatrix();
+  const Eigen::Matrix3d R =
+      (Eigen::AngleAxisd(yaw, Vector3d::UnitZ()) * Eigen::AngleAxisd(lean, Vector3d::UnitY())).toRotationMatrix();
   return h + R * (p - h);
 }
 
@@ -102,8 +102,8 @@ HumanModel::HumanModel(const twin::World& world, const std::string& human, const
       if (i == 0 && j == 0) continue;
       const double lean = r.torso_lean * j / r.torso_lean_steps;
       const double heading = body_yaw + yaw;
-      torso.eyes.push_back({X_WH * moveTorso(eye_h, yaw, lean, hip), heading - r.head_yaw, heading + r.head_yaw,
-                            false, head_lo, head_hi});
+      torso.eyes.push_back({X_WH * moveTorso(eye_h, yaw, lean, hip), heading - r.head_yaw, heading + r.head_yaw, false,
+                            head_lo, head_hi});
       for (const Vector3d& s : shoulders_h) torso.shoulders.push_back({X_WH * moveTorso(s, yaw, lean, hip), 0.0});
     }
   }
@@ -117,7 +117,8 @@ HumanModel::HumanModel(const twin::World& world, const std::string& human, const
     const double yaw = 2.0 * M_PI * k / headings;
     whole.eyes.push_back({X_WH * moveTorso(stand_eye_h, yaw, r.torso_lean, stand_hip), body_yaw + yaw - r.head_yaw,
                           body_yaw + yaw + r.head_yaw, false, head_lo, head_hi});
-    for (const Vector3d& s : stand_sh_h) whole.shoulders.push_back({X_WH * moveTorso(s, yaw, r.torso_lean, stand_hip), 0.0});
+    for (const Vector3d& s : stand_sh_h)
+      whole.shoulders.push_back({X_WH * moveTorso(s, yaw, r.torso_lean, stand_hip), 0.0});
   }
 
   // Displacement: free floor points within the walking radius (not the current spot).

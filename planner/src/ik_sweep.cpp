@@ -19,8 +19,7 @@ void checkStep(const SweepOptions& o, const char* what) {
 void fillErrors(const KinematicChain& chain, const twin::Pose& target, IkResult& r) {
   const twin::Pose X = chain.toolPose(r.q);
   r.position_error = (X.translation() - target.translation()).norm();
-  r.orientation_error =
-      Eigen::AngleAxisd(Eigen::Matrix3d(X.linear().transpose() * target.linear())).angle();
+  r.orientation_error = Eigen::AngleAxisd(Eigen::Matrix3d(X.linear().transpose() * target.linear())).angle();
 }
 
 }  // namespace
@@ -92,18 +91,18 @@ IkResult walkQ7(const PandaIk& ik, const twin::Pose& X_base_tool, const Eigen::V
 
 }  // namespace
 
-IkResult solveAnalyticNearest(const PandaIk& ik, const twin::Pose& X_base_tool,
-                              const Eigen::VectorXd& q_seed, const SweepOptions& options) {
+IkResult solveAnalyticNearest(const PandaIk& ik, const twin::Pose& X_base_tool, const Eigen::VectorXd& q_seed,
+                              const SweepOptions& options) {
   return walkQ7(ik, X_base_tool, q_seed, options, /*first_only=*/false, "solveAnalyticNearest");
 }
 
-IkResult solveAnalyticFromSeed(const PandaIk& ik, const twin::Pose& X_base_tool,
-                               const Eigen::VectorXd& q_seed, const SweepOptions& options) {
+IkResult solveAnalyticFromSeed(const PandaIk& ik, const twin::Pose& X_base_tool, const Eigen::VectorXd& q_seed,
+                               const SweepOptions& options) {
   return walkQ7(ik, X_base_tool, q_seed, options, /*first_only=*/true, "solveAnalyticFromSeed");
 }
 
-ArmIkSolver::ArmIkSolver(const RobotModel& model, IkSolverChoice choice, IkOptions numeric,
-                         SweepOptions sweep, bool nearest)
+ArmIkSolver::ArmIkSolver(const RobotModel& model, IkSolverChoice choice, IkOptions numeric, SweepOptions sweep,
+                         bool nearest)
     : model_(model), choice_(choice), numeric_(numeric), sweep_(sweep), nearest_(nearest) {
   checkStep(sweep, "ArmIkSolver");
   if (choice == IkSolverChoice::numeric) return;
@@ -114,9 +113,8 @@ ArmIkSolver::ArmIkSolver(const RobotModel& model, IkSolverChoice choice, IkOptio
     o.orientation_tolerance = std::max(numeric.orientation_tolerance, 1e-9);
     analytic_ = std::make_unique<PandaIk>(model, o);
   } else if (choice == IkSolverChoice::analytic) {
-    throw std::invalid_argument("the analytic solver needs a Panda-class chain, and '" +
-                                model.chain().baseLink() + "' -> '" + model.chain().tipLink() +
-                                "' is not: " + why);
+    throw std::invalid_argument("the analytic solver needs a Panda-class chain, and '" + model.chain().baseLink() +
+                                "' -> '" + model.chain().tipLink() + "' is not: " + why);
   }
 }
 

@@ -24,19 +24,17 @@ struct MimicSource {
   double offset{0.0};
 };
 
-MimicSource resolveMimic(const Joint& joint,
-                         const std::unordered_map<std::string, const Joint*>& by_name) {
+MimicSource resolveMimic(const Joint& joint, const std::unordered_map<std::string, const Joint*>& by_name) {
   MimicSource src{&joint, 1.0, 0.0};
   for (std::size_t hops = 0; src.leader->mimic; ++hops) {
     if (hops > by_name.size()) {
-      throw std::invalid_argument("KinematicChain: mimic joints form a cycle through '" +
-                                  joint.name + "'");
+      throw std::invalid_argument("KinematicChain: mimic joints form a cycle through '" + joint.name + "'");
     }
     const twin::Mimic& m = *src.leader->mimic;
     auto it = by_name.find(m.joint);
     if (it == by_name.end()) {
-      throw std::invalid_argument("KinematicChain: joint '" + src.leader->name +
-                                  "' mimics unknown joint '" + m.joint + "'");
+      throw std::invalid_argument("KinematicChain: joint '" + src.leader->name + "' mimics unknown joint '" + m.joint +
+                                  "'");
     }
     // v_this = mult·v_leader + off, and v_leader = m.multiplier·v_next + m.offset.
     src.offset += src.multiplier * m.offset;
@@ -64,13 +62,12 @@ KinematicChain::KinematicChain(const twin::RobotDescription& robot, const std::s
                                const std::string& tip_link, const twin::Pose& X_tip_tool)
     : base_link_(base_link), tip_link_(tip_link), X_tip_tool_(X_tip_tool) {
   const auto has_link = [&](const std::string& name) {
-    return std::any_of(robot.links.begin(), robot.links.end(),
-                       [&](const twin::Link& l) { return l.name == name; });
+    return std::any_of(robot.links.begin(), robot.links.end(), [&](const twin::Link& l) { return l.name == name; });
   };
   for (const std::string* name : {&base_link, &tip_link}) {
     if (!has_link(*name)) {
-      throw std::invalid_argument("KinematicChain: robot '" + robot.name + "' has no link '" +
-                                  *name + "' (chain '" + base_link + "' -> '" + tip_link + "')");
+      throw std::invalid_argument("KinematicChain: robot '" + robot.name + "' has no link '" + *name + "' (chain '" +
+                                  base_link + "' -> '" + tip_link + "')");
     }
   }
 
@@ -87,10 +84,9 @@ KinematicChain::KinematicChain(const twin::RobotDescription& robot, const std::s
   while (link != base_link) {
     auto it = by_child.find(link);
     if (it == by_child.end() || path.size() > robot.joints.size()) {
-      throw std::invalid_argument("KinematicChain: no path from base link '" + base_link +
-                                  "' to tip link '" + tip_link + "' in robot '" + robot.name +
-                                  "': '" + base_link + "' is not an ancestor of '" + tip_link +
-                                  "'");
+      throw std::invalid_argument("KinematicChain: no path from base link '" + base_link + "' to tip link '" +
+                                  tip_link + "' in robot '" + robot.name + "': '" + base_link +
+                                  "' is not an ancestor of '" + tip_link + "'");
     }
     path.push_back(it->second);
     link = it->second->parent_link;
@@ -100,9 +96,8 @@ KinematicChain::KinematicChain(const twin::RobotDescription& robot, const std::s
   // Active joints first, so mimic joints can find their leader's index.
   for (const Joint* j : path) {
     if (j->type == JointType::floating || j->type == JointType::planar) {
-      throw std::invalid_argument("KinematicChain: joint '" + j->name + "' on the chain '" +
-                                  base_link + "' -> '" + tip_link +
-                                  "' is floating or planar, which a serial chain cannot model");
+      throw std::invalid_argument("KinematicChain: joint '" + j->name + "' on the chain '" + base_link + "' -> '" +
+                                  tip_link + "' is floating or planar, which a serial chain cannot model");
     }
     if (j->movable() && !(j->axis.norm() > 1e-12)) {
       throw std::invalid_argument("KinematicChain: joint '" + j->name + "' has a zero axis");
@@ -152,8 +147,7 @@ KinematicChain::KinematicChain(const twin::RobotDescription& robot, const std::s
     // into this segment's constant and R_aᵀ into the next one, so FK only
     // ever turns or slides about local z (cheap: two columns change).
     const Eigen::Matrix3d R_a =
-        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), j->axis.normalized())
-            .toRotationMatrix();
+        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), j->axis.normalized()).toRotationMatrix();
     s.R_prev_joint = X_prev_acc.linear() * R_a;
     s.p_prev_joint = X_prev_acc.translation();
     segments_.push_back(s);
@@ -167,9 +161,8 @@ KinematicChain::KinematicChain(const twin::RobotDescription& robot, const std::s
 
 void KinematicChain::checkSize(const Eigen::VectorXd& q, const char* what) const {
   if (q.size() != dof()) {
-    throw std::invalid_argument(std::string("KinematicChain::") + what + ": q has size " +
-                                std::to_string(q.size()) + ", expected dof() = " +
-                                std::to_string(dof()) + " (chain '" + base_link_ + "' -> '" +
+    throw std::invalid_argument(std::string("KinematicChain::") + what + ": q has size " + std::to_string(q.size()) +
+                                ", expected dof() = " + std::to_string(dof()) + " (chain '" + base_link_ + "' -> '" +
                                 tip_link_ + "')");
   }
 }
@@ -204,9 +197,7 @@ twin::Pose KinematicChain::forward(const Eigen::VectorXd& q, Jacobian* J) const 
   p += R * p_last_tool_;
   R = R * R_last_tool_;
   if (J) {
-    for (int i = 0; i < J->cols(); ++i) {
-      J->col(i).head<3>() += J->col(i).tail<3>().cross(p);
-    }
+    for (int i = 0; i < J->cols(); ++i) { J->col(i).head<3>() += J->col(i).tail<3>().cross(p); }
   }
   Pose X = Pose::Identity();
   X.linear() = R;
@@ -238,8 +229,7 @@ twin::JointPositions KinematicChain::toJointPositions(const Eigen::VectorXd& q) 
   return out;
 }
 
-Eigen::VectorXd KinematicChain::fromJointPositions(const twin::JointPositions& q,
-                                                   MissingJoint missing) const {
+Eigen::VectorXd KinematicChain::fromJointPositions(const twin::JointPositions& q, MissingJoint missing) const {
   Eigen::VectorXd out(dof());
   for (int i = 0; i < dof(); ++i) {
     auto it = q.find(joint_names_[i]);
@@ -248,9 +238,8 @@ Eigen::VectorXd KinematicChain::fromJointPositions(const twin::JointPositions& q
     } else if (missing == MissingJoint::zero) {
       out(i) = 0.0;
     } else {
-      throw std::invalid_argument("KinematicChain::fromJointPositions: no value for joint '" +
-                                  joint_names_[i] + "' of the chain '" + base_link_ + "' -> '" +
-                                  tip_link_ + "'");
+      throw std::invalid_argument("KinematicChain::fromJointPositions: no value for joint '" + joint_names_[i] +
+                                  "' of the chain '" + base_link_ + "' -> '" + tip_link_ + "'");
     }
   }
   return out;

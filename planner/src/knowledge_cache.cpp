@@ -41,7 +41,7 @@ template <class T, class A>
 struct IsStdVector<std::vector<T, A>> : std::true_type {};
 
 template <class T>
-concept EigenFixed = std::is_base_of_v<Eigen::MatrixBase<T>, T> && (T::SizeAtCompileTime > 0);
+concept EigenFixed = std::is_base_of_v<Eigen::MatrixBase<T>, T> &&(T::SizeAtCompileTime > 0);
 
 // The three visitors below share one dispatch: scalars as bytes, enums as
 // their underlying integer, quaternions as (x, y, z, w), fixed-size Eigen

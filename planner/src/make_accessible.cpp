@@ -51,11 +51,11 @@ using Orientation = PlacementOrientation;
 /// A grid point on a support top and what the human's map says of it.
 struct Place {
   const twin::SupportTop* top;
-  Eigen::Vector3d point;  // on the top plane, world
-  double reach;           // m, nearest shoulder to the point raised by the COM height
-  Rejection excluded;     // at every level: near the edge, out of reach or hidden
-  EffortLevel effort{EffortLevel::displacement};  // max(see, reach): the level it belongs to
-  EffortLevel see{EffortLevel::displacement};     // least level at which the human sees the COM
+  Eigen::Vector3d point;                               // on the top plane, world
+  double reach;                                        // m, nearest shoulder to the point raised by the COM height
+  Rejection excluded;                                  // at every level: near the edge, out of reach or hidden
+  EffortLevel effort{EffortLevel::displacement};       // max(see, reach): the level it belongs to
+  EffortLevel see{EffortLevel::displacement};          // least level at which the human sees the COM
   EffortLevel reach_level{EffortLevel::displacement};  // least level at which the human reaches it
 };
 
@@ -69,10 +69,15 @@ double nearestShoulder(const twin::HumanFrames& f, const Eigen::Vector3d& p) {
 class AccessSearch {
  public:
   explicit AccessSearch(TaskContext& ctx)
-      : ctx_(ctx), P_(ctx.request.make_accessible), world_(ctx.motion.checker.world()),
-        human_(twin::humanFrames(ctx.human)), levels_(levelsOf(Ability::reach)),
-        X_start_(world_.objectPose(ctx.object.name)), robot_bodies_(world_.robotBodyNames()),
-        tops_(world_.supportTops()), checks_(ctx.motion, ctx.knowledge, P_.motion.max_grasps) {
+      : ctx_(ctx),
+        P_(ctx.request.make_accessible),
+        world_(ctx.motion.checker.world()),
+        human_(twin::humanFrames(ctx.human)),
+        levels_(levelsOf(Ability::reach)),
+        X_start_(world_.objectPose(ctx.object.name)),
+        robot_bodies_(world_.robotBodyNames()),
+        tops_(world_.supportTops()),
+        checks_(ctx.motion, ctx.knowledge, P_.motion.max_grasps) {
     const int yaw_count = std::max(1, static_cast<int>(std::lround(2 * M_PI / P_.yaw_step)));
     for (const auto& sp : ctx.knowledge.placements) {
       const double err = uprightError(sp, ctx.object.top);
@@ -89,7 +94,8 @@ class AccessSearch {
     Stage<AccessCandidate> grid = namedStage<AccessCandidate>("support_grid", StageKind::generator);
     grid.expand = [this](const AccessCandidate& parent, std::size_t) {
       std::vector<AccessCandidate> out;
-      for (std::size_t k = 0; k < places_.size(); ++k) out.push_back({static_cast<int>(k), parent.orientation, parent.grasp});
+      for (std::size_t k = 0; k < places_.size(); ++k)
+        out.push_back({static_cast<int>(k), parent.orientation, parent.grasp});
       return out;
     };
     grid.subject = "search for the " + obj;
@@ -294,8 +300,8 @@ class AccessSearch {
   }
 
   struct LevelCap {
-    std::size_t next{0};  // next ⟨place, orientation⟩ pair to rank, place-major
-    std::size_t kept{0};  // pairs that passed so far
+    std::size_t next{0};                         // next ⟨place, orientation⟩ pair to rank, place-major
+    std::size_t kept{0};                         // pairs that passed so far
     std::map<std::pair<int, int>, bool> within;  // passing pair → among the first max_triplets
   };
 

@@ -50,7 +50,7 @@ bool boxTriangleOverlapInBoxFrame(const Eigen::Vector3d& h, const Eigen::Vector3
   if ((lo - h).maxCoeff() > 0.0 || (-h - hi).maxCoeff() > 0.0) return false;
   const std::array<Eigen::Vector3d, 3> e{v1 - v0, v2 - v1, v0 - v2};
   if (separated(e[0].cross(e[1]))) return false;  // the triangle's normal
-  for (int i = 0; i < 3; ++i) {                    // box edges × triangle edges
+  for (int i = 0; i < 3; ++i) {                   // box edges × triangle edges
     for (const auto& edge : e) {
       if (separated(Eigen::Vector3d::Unit(i).cross(edge))) return false;
     }
@@ -244,8 +244,8 @@ std::vector<AntipodalContact> sampleAntipodalContacts(const TriangleBvh& bvh, co
     const double r1 = std::sqrt(uniform01(rng));
     const double r2 = uniform01(rng);
     const auto it = std::upper_bound(cumulative.begin(), cumulative.end(), u_tri);
-    const int t = static_cast<int>(std::min<std::ptrdiff_t>(it - cumulative.begin(),
-                                                            static_cast<std::ptrdiff_t>(cumulative.size()) - 1));
+    const int t = static_cast<int>(
+        std::min<std::ptrdiff_t>(it - cumulative.begin(), static_cast<std::ptrdiff_t>(cumulative.size()) - 1));
     const Eigen::Vector3d n1 = triangleNormal(bvh, t);
     if (n1.isZero()) continue;
     const auto [a, b, c] = bvh.corners(t);
@@ -257,7 +257,7 @@ std::vector<AntipodalContact> sampleAntipodalContacts(const TriangleBvh& bvh, co
     const auto [width, t2] = bvh.raycast(p1, axis, t_min, t);
     if (t2 < 0) continue;
     const double cos_dev = axis.dot(triangleNormal(bvh, t2));  // the far contact pushes along -axis into -n2
-    if (cos_dev < cos_cone) continue;                           // outside the friction cone (or an entering hit)
+    if (cos_dev < cos_cone) continue;                          // outside the friction cone (or an entering hit)
     const double quality = cos_cone < 1.0 ? (cos_dev - cos_cone) / (1.0 - cos_cone) : 1.0;
     contacts.push_back({p1 + 0.5 * width * axis, axis, width, quality});
   }

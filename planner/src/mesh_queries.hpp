@@ -16,9 +16,7 @@ namespace tandem::planner::detail {
 
 /// A uniform double in [0, 1) from the top 53 bits of one draw, so the
 /// stream does not depend on the standard library's distributions.
-[[nodiscard]] inline double uniform01(std::mt19937_64& rng) {
-  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
-}
+[[nodiscard]] inline double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 /// Axis-aligned bounding-volume hierarchy over a mesh's triangles (object
 /// frame, m). Holds a reference to `mesh`, which must outlive it.
@@ -35,8 +33,8 @@ class TriangleBvh {
 
   /// The nearest triangle hit by origin + t·dir with t > t_min, skipping
   /// triangle `skip`; returns {t, triangle} or {inf, -1}.
-  [[nodiscard]] std::pair<double, int> raycast(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
-                                               double t_min, int skip) const;
+  [[nodiscard]] std::pair<double, int> raycast(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t_min,
+                                               int skip) const;
 
   /// Whether any triangle overlaps the oriented box (closed sets).
   [[nodiscard]] bool overlaps(const OrientedBox& box) const;
@@ -51,8 +49,7 @@ class TriangleBvh {
   };
 
   int build(int begin, int end);
-  static bool slab(const Eigen::AlignedBox3d& box, const Eigen::Vector3d& o, const Eigen::Vector3d& inv,
-                   double t_max);
+  static bool slab(const Eigen::AlignedBox3d& box, const Eigen::Vector3d& o, const Eigen::Vector3d& inv, double t_max);
   [[nodiscard]] double rayTriangle(const Eigen::Vector3d& o, const Eigen::Vector3d& d, int t) const;
 
   const twin::TriangleMesh& mesh_;
@@ -86,8 +83,8 @@ struct AntipodalContact {
 /// kept or not), each kept when its far contact lies inside the friction
 /// cone atan(friction). Widths are not filtered. Empty for a mesh of zero area.
 [[nodiscard]] std::vector<AntipodalContact> sampleAntipodalContacts(const TriangleBvh& bvh,
-                                                                     const twin::TriangleMesh& mesh, int samples,
-                                                                     double friction, std::uint64_t seed);
+                                                                    const twin::TriangleMesh& mesh, int samples,
+                                                                    double friction, std::uint64_t seed);
 
 /// The k-th of `count` hand frames rolled about the contact's axis: y along
 /// the axis, z the approach, x = y × z, origin at the centre. Rolls start from

@@ -41,8 +41,8 @@ struct MightabilityMap::Impl {
   // no moved object crosses that eye's segment, the cell keeps its level.
   std::vector<std::uint32_t> witness;
 
-  std::vector<Eigen::Vector3d> eyes;       // unique eye positions
-  std::vector<std::uint8_t> eye_level;     // least level using each
+  std::vector<Eigen::Vector3d> eyes;    // unique eye positions
+  std::vector<std::uint8_t> eye_level;  // least level using each
   std::array<std::vector<detail::SeeSample>, kEffortLevelCount> see_samples;
   std::unique_ptr<detail::SightLines> sight;
 
@@ -93,19 +93,20 @@ struct MightabilityMap::Impl {
   std::size_t affected_words{0};
   struct WalkGrid {
     bool usable{false};
-    std::vector<std::uint8_t> is_walk;  // by eye index
-    Eigen::Vector3d here{Eigen::Vector3d::Zero()};    // the human's floor position
+    std::vector<std::uint8_t> is_walk;              // by eye index
+    Eigen::Vector3d here{Eigen::Vector3d::Zero()};  // the human's floor position
     double spacing{1.0};
-    double z{0.0};                      // m, the walking eyes' height
-    int n{0};                           // grid offsets in [−n, n]
-    std::vector<int> index;             // (2n+1)² → eye index or −1
+    double z{0.0};           // m, the walking eyes' height
+    int n{0};                // grid offsets in [−n, n]
+    std::vector<int> index;  // (2n+1)² → eye index or −1
 
     [[nodiscard]] int at(int u, int v) const {
       return index[static_cast<std::size_t>((u + n) + (2 * n + 1) * (v + n))];
     }
     // The offset range [u0, u1] × [v0, v1] holding every walking eye whose
     // segment to x can cross box b; nullopt when that is not bounded.
-    [[nodiscard]] std::optional<std::array<int, 4>> candidates(const Eigen::Vector3d& x, const detail::BodyBox& b) const {
+    [[nodiscard]] std::optional<std::array<int, 4>> candidates(const Eigen::Vector3d& x,
+                                                               const detail::BodyBox& b) const {
       double zlo = 0.0;
       double zhi = 0.0;
       if (x.z() < z) {
@@ -128,13 +129,15 @@ struct MightabilityMap::Impl {
       }
       const auto lo = ((proj.min() - here.head<2>()) / spacing).array().floor() - 1.0;
       const auto hi = ((proj.max() - here.head<2>()) / spacing).array().ceil() + 1.0;
-      return std::array<int, 4>{static_cast<int>(std::max<double>(-n, lo.x())), static_cast<int>(std::min<double>(n, hi.x())),
-                                static_cast<int>(std::max<double>(-n, lo.y())), static_cast<int>(std::min<double>(n, hi.y()))};
+      return std::array<int, 4>{
+          static_cast<int>(std::max<double>(-n, lo.x())), static_cast<int>(std::min<double>(n, hi.x())),
+          static_cast<int>(std::max<double>(-n, lo.y())), static_cast<int>(std::min<double>(n, hi.y()))};
     }
   };
   [[nodiscard]] WalkGrid walkGrid() const;
 
-  std::size_t updateObjects(const twin::World& world, const std::vector<std::pair<detail::BodyBox, detail::BodyBox>>& moved);
+  std::size_t updateObjects(const twin::World& world,
+                            const std::vector<std::pair<detail::BodyBox, detail::BodyBox>>& moved);
 };
 
 }  // namespace tandem::planner

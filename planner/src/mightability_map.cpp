@@ -56,7 +56,8 @@ void MightabilityMap::Impl::buildStaticNever() {
     std::array<int, 3> from{};
     std::array<int, 3> to{};
     for (int a = 0; a < 3; ++a) {
-      from[a] = std::clamp(static_cast<int>(std::floor((o->lo[a] - grid.origin[a]) / grid.resolution)), 0, grid.size[a]);
+      from[a] =
+          std::clamp(static_cast<int>(std::floor((o->lo[a] - grid.origin[a]) / grid.resolution)), 0, grid.size[a]);
       to[a] = std::clamp(static_cast<int>(std::ceil((o->hi[a] - grid.origin[a]) / grid.resolution)), 0, grid.size[a]);
     }
     for (int k = from[2]; k < to[2]; ++k) {

@@ -89,8 +89,8 @@ struct ShadowCone {
   Vector3d axis{Vector3d::UnitX()};
   double sin_a{1.0};
   double cos_a{0.0};
-  double near{0.0};         // m: closer points cannot be behind the box
-  bool everywhere{false};   // the eye is inside the sphere
+  double near{0.0};        // m: closer points cannot be behind the box
+  bool everywhere{false};  // the eye is inside the sphere
 
   ShadowCone(const Vector3d& e, const detail::BodyBox& b) : eye(e) {
     const Vector3d m = 0.5 * (b.lo + b.hi);
@@ -181,8 +181,7 @@ std::size_t MightabilityMap::Impl::updateObjects(
                 for (int kx = sx * kSuper; kx < std::min(nb[0], (sx + 1) * kSuper); ++kx) {
                   const std::size_t blk = static_cast<std::size_t>(kx + nb[0] * (ky + nb[1] * kz));
                   if (block_max[blk] < level) continue;
-                  const Vector3d bc =
-                      grid.origin + grid.resolution * kBlock * Vector3d(kx + 0.5, ky + 0.5, kz + 0.5);
+                  const Vector3d bc = grid.origin + grid.resolution * kBlock * Vector3d(kx + 0.5, ky + 0.5, kz + 0.5);
                   if (!near(bc, block_r)) continue;
                   for (int k = kz * kBlock; k < std::min(grid.size[2], (kz + 1) * kBlock); ++k) {
                     for (int j = ky * kBlock; j < std::min(grid.size[1], (ky + 1) * kBlock); ++j) {

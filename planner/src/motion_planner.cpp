@@ -41,16 +41,11 @@ namespace og = ompl::geometric;
 
 const char* toString(MotionPlanStatus status) {
   switch (status) {
-    case MotionPlanStatus::success:
-      return "success";
-    case MotionPlanStatus::invalid_start:
-      return "invalid_start";
-    case MotionPlanStatus::invalid_goal:
-      return "invalid_goal";
-    case MotionPlanStatus::no_path:
-      return "no_path";
-    case MotionPlanStatus::invalid_input:
-      return "invalid_input";
+    case MotionPlanStatus::success: return "success";
+    case MotionPlanStatus::invalid_start: return "invalid_start";
+    case MotionPlanStatus::invalid_goal: return "invalid_goal";
+    case MotionPlanStatus::no_path: return "no_path";
+    case MotionPlanStatus::invalid_input: return "invalid_input";
   }
   return "?";
 }
@@ -226,8 +221,9 @@ MotionPlanResult planMotion(const StateValidity& valid, const Eigen::VectorXd& l
   if (n == 0 || goal.size() != n || lower.size() != n || upper.size() != n || !lower.allFinite() ||
       !upper.allFinite() || !(options.resolution > 0.0) || !(options.range > 0.0) || options.max_iterations < 1) {
     r.status = MotionPlanStatus::invalid_input;
-    r.reason = "planMotion: start, goal and limits must share one dimension, limits be finite, and resolution, "
-               "range and max_iterations be positive";
+    r.reason =
+        "planMotion: start, goal and limits must share one dimension, limits be finite, and resolution, "
+        "range and max_iterations be positive";
     return r;
   }
   const Validity v{valid, n, Eigen::VectorXd(n)};
@@ -266,8 +262,7 @@ MotionPlanResult planMotion(const StateValidity& valid, const Eigen::VectorXd& l
   }
   space->setBounds(bounds);
   const std::uint64_t seed = options.seed;
-  space->setStateSamplerAllocator(
-      [seed](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, seed); });
+  space->setStateSamplerAllocator([seed](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, seed); });
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker([&v](const ob::State* s) { return v.state(s); });
   si->setMotionValidator(std::make_shared<ResolutionMotionValidator>(si, v, options.resolution));

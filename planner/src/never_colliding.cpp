@@ -3,18 +3,16 @@
 #include <cmath>
 #include <map>
 #include <memory>
-#include <set>
 #include <random>
+#include <set>
 #include <stdexcept>
 
 namespace tandem::planner {
 
 const char* toString(DisabledReason reason) {
   switch (reason) {
-    case DisabledReason::always:
-      return "always";
-    case DisabledReason::never:
-      return "never";
+    case DisabledReason::always: return "always";
+    case DisabledReason::never: return "never";
   }
   return "?";
 }
@@ -57,7 +55,8 @@ NeverCollidingPairs computeNeverCollidingPairs(const twin::World& world, const N
     twin::RobotCollisionQuerySpec everything = spec;
     everything.margin = 1e3;  // m: every box overlaps, every pair "collides"
     twin::RobotCollisionQuery all(world, everything);
-    for (const auto& [a, b] : all.allSelfContacts(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(spec.joints.size())))) {
+    for (const auto& [a, b] :
+         all.allSelfContacts(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(spec.joints.size())))) {
       const std::size_t pa = position(a), pb = position(b);
       counts[{std::min(pa, pb), std::max(pa, pb)}] = 0;
     }

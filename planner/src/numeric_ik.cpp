@@ -27,9 +27,7 @@ constexpr int kMaxStalls = 5;
 
 /// Uniform double in [0, 1) from the top 53 bits: the same numbers on every
 /// standard library, unlike std::uniform_real_distribution.
-double unitUniform(std::mt19937_64& rng) {
-  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
-}
+double unitUniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 /// Pose error of X against the target, in the base frame: position (m) and
 /// the rotation vector (rad) taking R to R_target.
@@ -88,10 +86,7 @@ class LmSolver {
         out.converged = true;
         return out;
       }
-      if (out.iterations >= opt_.max_iterations || mu > opt_.max_damping_factor ||
-          stalls >= kMaxStalls) {
-        return out;
-      }
+      if (out.iterations >= opt_.max_iterations || mu > opt_.max_damping_factor || stalls >= kMaxStalls) { return out; }
       if (deadline_ && Clock::now() >= *deadline_) {
         out.timed_out = true;
         return out;
@@ -180,37 +175,30 @@ class LmSolver {
   PoseError err_{};
 };
 
-void validate(const KinematicChain& chain, const Eigen::VectorXd& q_seed,
-              const IkOptions& o, bool seed_required) {
-  const auto fail = [](const std::string& what) {
-    throw std::invalid_argument("solveIk: " + what);
-  };
+void validate(const KinematicChain& chain, const Eigen::VectorXd& q_seed, const IkOptions& o, bool seed_required) {
+  const auto fail = [](const std::string& what) { throw std::invalid_argument("solveIk: " + what); };
   if (q_seed.size() != chain.dof() && (seed_required || q_seed.size() != 0)) {
-    fail("q_seed has size " + std::to_string(q_seed.size()) + ", expected " +
-         (seed_required ? "" : "0 or ") + "dof() = " + std::to_string(chain.dof()));
+    fail("q_seed has size " + std::to_string(q_seed.size()) + ", expected " + (seed_required ? "" : "0 or ") +
+         "dof() = " + std::to_string(chain.dof()));
   }
   if (!(o.position_tolerance >= 0.0) || !(o.orientation_tolerance >= 0.0)) {
     fail("position_tolerance and orientation_tolerance must be >= 0");
   }
-  if (o.max_iterations < 0 || o.max_restarts < 0) {
-    fail("max_iterations and max_restarts must be >= 0");
-  }
+  if (o.max_iterations < 0 || o.max_restarts < 0) { fail("max_iterations and max_restarts must be >= 0"); }
   if (!(o.time_budget_s >= 0.0)) fail("time_budget_s must be >= 0 (0 = no limit)");
-  if (!(o.orientation_weight > 0.0) || !(o.damping_floor >= 0.0) ||
-      !(o.max_damping_factor > 0.0)) {
+  if (!(o.orientation_weight > 0.0) || !(o.damping_floor >= 0.0) || !(o.max_damping_factor > 0.0)) {
     fail("orientation_weight and max_damping_factor must be > 0, damping_floor >= 0");
   }
 }
 
 /// Shared driver: runs attempts until `max_solutions` solutions are found or
 /// a budget runs out; with `nearest`, the one closest to q_seed wins.
-IkResult solve(const KinematicChain& chain, const twin::Pose& target,
-               const Eigen::VectorXd& q_seed, const IkOptions& options, int max_solutions,
-               bool nearest) {
+IkResult solve(const KinematicChain& chain, const twin::Pose& target, const Eigen::VectorXd& q_seed,
+               const IkOptions& options, int max_solutions, bool nearest) {
   std::optional<Clock::time_point> deadline;
   if (options.time_budget_s > 0.0) {
-    deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                  std::chrono::duration<double>(options.time_budget_s));
+    deadline = Clock::now() +
+               std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_budget_s));
   }
   LmSolver lm(chain, target, options, deadline);
   std::mt19937_64 rng(options.seed);
@@ -218,8 +206,8 @@ IkResult solve(const KinematicChain& chain, const twin::Pose& target,
   const Eigen::VectorXd& hi = chain.upperLimits();
   Eigen::VectorXd start(chain.dof());
 
-  IkResult best;       // lowest-cost iterate, returned when nothing converges
-  IkResult solution;   // chosen solution so far
+  IkResult best;      // lowest-cost iterate, returned when nothing converges
+  IkResult solution;  // chosen solution so far
   double best_cost = std::numeric_limits<double>::infinity();
   double best_distance = std::numeric_limits<double>::infinity();
   int found = 0;
@@ -289,19 +277,17 @@ const char* toString(IkStatus status) {
   return "unknown";
 }
 
-IkResult solveIk(const KinematicChain& chain, const twin::Pose& X_base_tool_target,
-                 const Eigen::VectorXd& q_seed, const IkOptions& options) {
+IkResult solveIk(const KinematicChain& chain, const twin::Pose& X_base_tool_target, const Eigen::VectorXd& q_seed,
+                 const IkOptions& options) {
   validate(chain, q_seed, options, /*seed_required=*/false);
   return solve(chain, X_base_tool_target, q_seed, options, 1, /*nearest=*/false);
 }
 
 IkResult solveIkNearest(const KinematicChain& chain, const twin::Pose& X_base_tool_target,
-                        const Eigen::VectorXd& q_seed, const IkOptions& options,
-                        int max_solutions) {
+                        const Eigen::VectorXd& q_seed, const IkOptions& options, int max_solutions) {
   validate(chain, q_seed, options, /*seed_required=*/true);
   if (max_solutions < 1) {
-    throw std::invalid_argument("solveIkNearest: max_solutions must be >= 1, got " +
-                                std::to_string(max_solutions));
+    throw std::invalid_argument("solveIkNearest: max_solutions must be >= 1, got " + std::to_string(max_solutions));
   }
   return solve(chain, X_base_tool_target, q_seed, options, max_solutions, /*nearest=*/true);
 }

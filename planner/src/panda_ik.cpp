@@ -51,8 +51,8 @@ std::optional<PandaGeometry> detectPandaClass(const RobotModel& model, double to
     return std::nullopt;
   };
   if (model.dof() != 7 || model.segments() != 7) {
-    return fail("the chain has " + std::to_string(model.dof()) + " joints (" +
-                std::to_string(model.segments()) + " moving), a Panda-class chain has 7");
+    return fail("the chain has " + std::to_string(model.dof()) + " joints (" + std::to_string(model.segments()) +
+                " moving), a Panda-class chain has 7");
   }
   for (int s = 0; s < 7; ++s) {
     const std::string joint = "'" + model.jointNames()[s] + "'";
@@ -105,8 +105,8 @@ PandaIk::PandaIk(const RobotModel& model, PandaIkOptions options) : model_(model
   std::string why;
   auto g = detectPandaClass(model, 1e-9, &why);
   if (!g) {
-    throw std::invalid_argument("PandaIk: the chain '" + model.chain().baseLink() + "' -> '" +
-                                model.chain().tipLink() + "' is not Panda-class: " + why);
+    throw std::invalid_argument("PandaIk: the chain '" + model.chain().baseLink() + "' -> '" + model.chain().tipLink() +
+                                "' is not Panda-class: " + why);
   }
   geometry_ = *g;
   R_3_4pre_ = model.segmentOrigin(3).linear();

@@ -202,8 +202,7 @@ std::optional<PlaceMotion> planPlace(MotionContext& ctx, const PickMotion& pick,
     ik_stage.reject(ikFailure(at_place, "placement"));
     return std::nullopt;
   }
-  const CollisionAwareIkResult above =
-      solveFree(ctx, raised(X_W_tool, ctx.params.lift_height), *at_place.q, 3);
+  const CollisionAwareIkResult above = solveFree(ctx, raised(X_W_tool, ctx.params.lift_height), *at_place.q, 3);
   if (!above.solved()) {
     ik_stage.reject(above.solutions == 0 ? "no IK above the placement" : "collision above the placement");
     return std::nullopt;
@@ -280,9 +279,9 @@ twin::JointTrajectory timedTrajectory(const MotionContext& ctx, const std::vecto
                                       double velocity_scale) {
   const std::vector<std::string>& names = ctx.checker.chain().jointNames();
   const twin::RobotDescription& robot = *ctx.checker.world().scene().robot.description;
-  const Eigen::VectorXd accel =
-      ctx.acceleration_limits.size() == ctx.velocity_limits.size() ? ctx.acceleration_limits
-                                                                    : defaultAccelerationLimits(robot, names);
+  const Eigen::VectorXd accel = ctx.acceleration_limits.size() == ctx.velocity_limits.size()
+                                    ? ctx.acceleration_limits
+                                    : defaultAccelerationLimits(robot, names);
   Eigen::VectorXd vel = ctx.velocity_limits;
   for (Eigen::Index i = 0; i < vel.size(); ++i) {
     if (!(vel[i] > 0.0)) vel[i] = 1.0;  // URDF without a limit
@@ -293,8 +292,7 @@ twin::JointTrajectory timedTrajectory(const MotionContext& ctx, const std::vecto
   return timeParametrizeTrapezoidal(waypoints, names, vel, accel, timing);
 }
 
-std::vector<twin::PlanAction> buildActions(const MotionContext& ctx, const PickMotion& pick,
-                                           const PlaceMotion& place) {
+std::vector<twin::PlanAction> buildActions(const MotionContext& ctx, const PickMotion& pick, const PlaceMotion& place) {
   auto traj = [&](const std::vector<Eigen::VectorXd>& waypoints) {
     return timedTrajectory(ctx, waypoints, ctx.params.velocity_scale);
   };

@@ -7,8 +7,8 @@
 #include <tandem/planner/arm_checker.hpp>
 #include <tandem/planner/collision_aware_ik.hpp>
 #include <tandem/planner/gripper_grasps.hpp>
-#include <tandem/planner/numeric_ik.hpp>
 #include <tandem/planner/joint_path.hpp>
+#include <tandem/planner/numeric_ik.hpp>
 #include <tandem/planner/plan.hpp>
 #include <tandem/planner/task_params.hpp>
 
@@ -40,7 +40,7 @@ inline StateValidity validity(ArmChecker& chk) {
 struct MotionContext {
   ArmChecker& checker;
   const IkOptions& ik;
-  const JointPathOptions& path;     ///< max_check_step: the collision-check resolution of every motion
+  const JointPathOptions& path;  ///< max_check_step: the collision-check resolution of every motion
   const MotionParams& params;
   Eigen::VectorXd velocity_limits;  ///< per chain joint
   Eigen::VectorXd q_start;          ///< the arm where the plan starts
@@ -72,8 +72,7 @@ struct PlaceMotion {
 /// Collision-aware IK and the Cartesian approach and lift for the pick with
 /// `grasp` (no free-space path yet); rejections are counted in the stage
 /// report. The world is left as found.
-[[nodiscard]] std::optional<PickMotion> planPick(MotionContext& ctx, const GripperGrasp& grasp,
-                                                 StageReport& ik_stage);
+[[nodiscard]] std::optional<PickMotion> planPick(MotionContext& ctx, const GripperGrasp& grasp, StageReport& ik_stage);
 
 /// The RRTConnect path from the start to the pick's pre-grasp, gripper open;
 /// found once per pick and kept in it. Costly, so it runs only for a pick
@@ -83,8 +82,8 @@ struct PlaceMotion {
 /// Collision-aware IK, the Cartesian place and retreat segments, and the
 /// carry path (RRTConnect, object held) for placing with the pick's grasp.
 [[nodiscard]] std::optional<PlaceMotion> planPlace(MotionContext& ctx, const PickMotion& pick,
-                                                   const twin::Pose& X_W_place,
-                                                   StageReport& ik_stage, StageReport& path_stage);
+                                                   const twin::Pose& X_W_place, StageReport& ik_stage,
+                                                   StageReport& path_stage);
 
 /// The path from the retreat back to the start configuration, so the arm
 /// withdraws and leaves the object to the human. The object stays placed.
@@ -94,18 +93,15 @@ struct PlaceMotion {
 /// A free-space path (RRTConnect) from → to with the gripper open, nothing
 /// held and the object at X_W_object, counted and timed in `stage`
 /// (`failure` names a rejection); `salt` varies the random stream.
-[[nodiscard]] std::optional<std::vector<Eigen::VectorXd>> planFreeArmPath(MotionContext& ctx,
-                                                                          const Eigen::VectorXd& from,
-                                                                          const Eigen::VectorXd& to,
-                                                                          const twin::Pose& X_W_object,
-                                                                          std::uint64_t salt, StageReport& stage,
-                                                                          const std::string& failure);
+[[nodiscard]] std::optional<std::vector<Eigen::VectorXd>> planFreeArmPath(
+    MotionContext& ctx, const Eigen::VectorXd& from, const Eigen::VectorXd& to, const twin::Pose& X_W_object,
+    std::uint64_t salt, StageReport& stage, const std::string& failure);
 
 /// `waypoints` timed within the velocity and acceleration limits
 /// (timeParametrizeTrapezoidal), at `velocity_scale` of the velocity limits.
 [[nodiscard]] twin::JointTrajectory timedTrajectory(const MotionContext& ctx,
-                                                   const std::vector<Eigen::VectorXd>& waypoints,
-                                                   double velocity_scale);
+                                                    const std::vector<Eigen::VectorXd>& waypoints,
+                                                    double velocity_scale);
 
 /// The executable actions: open, approach, grasp, lift, carry, place, release, retreat,
 /// and return (when a return path was planned), each trajectory timed within

@@ -11,23 +11,18 @@ namespace tandem::planner {
 
 const char* toString(PoseTrackStatus status) {
   switch (status) {
-    case PoseTrackStatus::success:
-      return "success";
-    case PoseTrackStatus::no_ik:
-      return "no_ik";
-    case PoseTrackStatus::joint_jump:
-      return "joint_jump";
-    case PoseTrackStatus::deviation:
-      return "deviation";
-    case PoseTrackStatus::collision:
-      return "collision";
+    case PoseTrackStatus::success: return "success";
+    case PoseTrackStatus::no_ik: return "no_ik";
+    case PoseTrackStatus::joint_jump: return "joint_jump";
+    case PoseTrackStatus::deviation: return "deviation";
+    case PoseTrackStatus::collision: return "collision";
   }
   return "?";
 }
 
 twin::Pose rotatedAboutPivot(const twin::Pose& X_base_object, const Eigen::Vector3d& pivot_base, double angle) {
-  const Eigen::Isometry3d turn =
-      Eigen::Translation3d(pivot_base) * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()) * Eigen::Translation3d(-pivot_base);
+  const Eigen::Isometry3d turn = Eigen::Translation3d(pivot_base) * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()) *
+                                 Eigen::Translation3d(-pivot_base);
   return turn * X_base_object;
 }
 
@@ -41,7 +36,8 @@ twin::Pose midpoint(const twin::Pose& A, const twin::Pose& B) {
 }
 
 /// The in-limit solution at q7 nearest `near`, if any.
-std::optional<Eigen::VectorXd> nearestAt(const PandaIk& ik, const twin::Pose& X, double q7, const Eigen::VectorXd& near) {
+std::optional<Eigen::VectorXd> nearestAt(const PandaIk& ik, const twin::Pose& X, double q7,
+                                         const Eigen::VectorXd& near) {
   PandaSolutions sols;
   const int n = ik.solve(X, q7, sols);
   std::optional<Eigen::VectorXd> best;
@@ -59,8 +55,8 @@ std::optional<Eigen::VectorXd> nearestAt(const PandaIk& ik, const twin::Pose& X,
 }  // namespace
 
 PoseTrackResult trackToolPoses(const PandaIk& ik, const std::vector<twin::Pose>& X_base_tool,
-                               const std::vector<double>& q7, const Eigen::VectorXd& q_seed,
-                               const StateValidity& valid, const PoseTrackOptions& o) {
+                               const std::vector<double>& q7, const Eigen::VectorXd& q_seed, const StateValidity& valid,
+                               const PoseTrackOptions& o) {
   if (X_base_tool.empty() || X_base_tool.size() != q7.size()) {
     throw std::invalid_argument("trackToolPoses: expected as many q7 values as poses (at least one)");
   }
@@ -84,7 +80,8 @@ PoseTrackResult trackToolPoses(const PandaIk& ik, const std::vector<twin::Pose>&
     }
     if (k > 0) {
       if ((*q - prev).cwiseAbs().maxCoeff() > o.max_joint_step) {
-        return fail(PoseTrackStatus::joint_jump, "a joint jumped more than " + std::to_string(o.max_joint_step) + " rad");
+        return fail(PoseTrackStatus::joint_jump,
+                    "a joint jumped more than " + std::to_string(o.max_joint_step) + " rad");
       }
       const twin::Pose X_mid = chain.toolPose(0.5 * (*q + prev));
       const double dev = (X_mid.translation() - midpoint(X_base_tool[k - 1], X_base_tool[k]).translation()).norm();
@@ -110,7 +107,8 @@ PoseTrackResult trackStraightLine(const PandaIk& ik, const twin::Pose& X_from, c
   const double distance = (X_to.translation() - X_from.translation()).norm();
   const double angle = Eigen::AngleAxisd(X_from.linear().transpose() * X_to.linear()).angle();
   constexpr double kRotationStep = 0.05;  // rad
-  const int n = std::max({1, static_cast<int>(std::ceil(distance / step)), static_cast<int>(std::ceil(angle / kRotationStep))});
+  const int n =
+      std::max({1, static_cast<int>(std::ceil(distance / step)), static_cast<int>(std::ceil(angle / kRotationStep))});
   std::vector<twin::Pose> poses;
   const Eigen::Quaterniond qa(X_from.linear()), qb(X_to.linear());
   for (int k = 0; k <= n; ++k) {

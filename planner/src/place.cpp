@@ -44,8 +44,12 @@ bool hasRegion(const PlaceParams& P) {
 class PlaceSearch {
  public:
   PlaceSearch(PlaceContext& ctx, const twin::SupportTop& top)
-      : ctx_(ctx), P_(ctx.request.place), top_(top), world_(ctx.motion.checker.world()),
-        X_start_(world_.objectPose(ctx.object.name)), robot_bodies_(world_.robotBodyNames()),
+      : ctx_(ctx),
+        P_(ctx.request.place),
+        top_(top),
+        world_(ctx.motion.checker.world()),
+        X_start_(world_.objectPose(ctx.object.name)),
+        robot_bodies_(world_.robotBodyNames()),
         checks_(ctx.motion, ctx.knowledge, P_.motion.max_grasps) {
     const int yaw_count = std::max(1, static_cast<int>(std::lround(2 * M_PI / P_.yaw_step)));
     for (const auto& sp : ctx.knowledge.placements) {
@@ -79,12 +83,13 @@ class PlaceSearch {
     Stage<PlaceCandidate> pl = namedStage<PlaceCandidate>("places_PL", StageKind::generator);
     pl.expand = [this](const PlaceCandidate& parent, std::size_t) {
       std::vector<PlaceCandidate> out;
-      for (std::size_t k = 0; k < places_.size(); ++k) out.push_back({parent.orientation, static_cast<int>(k), parent.grasp});
+      for (std::size_t k = 0; k < places_.size(); ++k)
+        out.push_back({parent.orientation, static_cast<int>(k), parent.grasp});
       return out;
     };
     pl.subject = "orientation of the " + obj;
-    pl.when_empty = "has no place on " + support + "'s top" + (hasRegion(P_) ? " inside the region" : "") +
-                    " (grid " + centimetresText(P_.grid_step) + ", edge margin " + centimetresText(P_.edge_margin) + ")";
+    pl.when_empty = "has no place on " + support + "'s top" + (hasRegion(P_) ? " inside the region" : "") + " (grid " +
+                    centimetresText(P_.grid_step) + ", edge margin " + centimetresText(P_.edge_margin) + ")";
     t.stages.push_back(pl);
 
     Stage<PlaceCandidate> poses = namedStage<PlaceCandidate>("placement_poses", StageKind::filter);

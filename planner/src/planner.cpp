@@ -20,7 +20,8 @@ KinematicChain makeChain(const twin::Scene& scene) {
 
 Eigen::VectorXd velocityLimits(const twin::RobotDescription& robot, const KinematicChain& chain) {
   Eigen::VectorXd v(chain.dof());
-  for (int i = 0; i < chain.dof(); ++i) v[i] = robot.findJoint(chain.jointNames()[static_cast<std::size_t>(i)])->limits.velocity;
+  for (int i = 0; i < chain.dof(); ++i)
+    v[i] = robot.findJoint(chain.jointNames()[static_cast<std::size_t>(i)])->limits.velocity;
   return v;
 }
 
@@ -84,7 +85,8 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
   std::unique_ptr<twin::World> scratch = belief.clone();
 
   if (!never_colliding_) {
-    never_colliding_ = std::make_shared<const NeverCollidingPairs>(computeNeverCollidingPairs(belief, options_.never_colliding));
+    never_colliding_ =
+        std::make_shared<const NeverCollidingPairs>(computeNeverCollidingPairs(belief, options_.never_colliding));
   }
   ArmChecker checker(*scratch, chain_, never_colliding_->linkPairs());
   JointPathOptions path = options_.path;
@@ -96,10 +98,15 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
                                       : place                  ? request.place.motion
                                       : needs_human            ? request.make_accessible.motion
                                                                : request.pregrasp_rotate.motion;
-  detail::MotionContext motion{checker, options_.ik, path, motion_params,
+  detail::MotionContext motion{checker,
+                               options_.ik,
+                               path,
+                               motion_params,
                                velocityLimits(*scene.robot.description, chain_),
                                chain_.fromJointPositions(belief.jointPositions(), MissingJoint::zero),
-                               object->name, "", request.seed};
+                               object->name,
+                               "",
+                               request.seed};
   if (auto top = belief.restingOn(object->name)) motion.start_support = top->body;
   if (place) {
     detail::PlaceContext ctx{request, *object, knowledge(*object), motion, options_.search};
@@ -111,8 +118,8 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
     return result;
   }
   if (!needs_human) {
-    detail::PregraspContext ctx{request, *object, knowledge(*object), motion, *model_, panda_ik_.get(), panda_ik_missing_,
-                                options_.gripper};
+    detail::PregraspContext ctx{request, *object,         knowledge(*object), motion,
+                                *model_, panda_ik_.get(), panda_ik_missing_,  options_.gripper};
     PlanResult result = detail::planPregraspRotate(ctx);
     if (result.ok()) detail::annotatePlan(*result.plan, *object, knowledge(*object), nullptr);
     return result;
@@ -133,12 +140,12 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
     }
     PlanResult result;
     if (hide) {
-      detail::HideContext ctx{request, *object, human, knowledge(*object), motion, kept_maps_.get(), options_.search,
-                              scorer_.get()};
+      detail::HideContext ctx{request, *object,          human,           knowledge(*object),
+                              motion,  kept_maps_.get(), options_.search, scorer_.get()};
       result = detail::planHideTask(ctx);
     } else {
-      detail::HoldContext ctx{request,          *object,          human, knowledge(*object), motion,
-                              kept_maps_.get(), options_.search, scorer_.get()};
+      detail::HoldContext ctx{request, *object,          human,           knowledge(*object),
+                              motion,  kept_maps_.get(), options_.search, scorer_.get()};
       result = request.task == "show" ? detail::planShow(ctx) : detail::planGive(ctx);
     }
     if (result.ok()) {

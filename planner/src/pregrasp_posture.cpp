@@ -9,7 +9,7 @@
 namespace tandem::planner {
 namespace {
 
-constexpr int kRedundancyIndex = 6;  // q7 of a Panda-class arm (panda_ik.hpp)
+constexpr int kRedundancyIndex = 6;      // q7 of a Panda-class arm (panda_ik.hpp)
 constexpr double kCompassShrink = 0.25;  // step factor between the compass fallback's rings
 
 void require(bool ok, const std::string& what) {
@@ -19,8 +19,8 @@ void require(bool ok, const std::string& what) {
 void checkInputs(const PandaIk& ik, const PivotSetup& setup, const PregraspOptions& o, const char* fn) {
   const std::string f = std::string(fn) + ": ";
   require(std::isfinite(o.angle_min) && std::isfinite(o.angle_max) && o.angle_min <= o.angle_max,
-          f + "PregraspOptions::angle_min must be <= angle_max (finite, rad), got [" +
-              std::to_string(o.angle_min) + ", " + std::to_string(o.angle_max) + "]");
+          f + "PregraspOptions::angle_min must be <= angle_max (finite, rad), got [" + std::to_string(o.angle_min) +
+              ", " + std::to_string(o.angle_max) + "]");
   require(o.angle_step > 0.0 && std::isfinite(o.angle_step),
           f + "PregraspOptions::angle_step must be > 0 rad, got " + std::to_string(o.angle_step));
   require(o.redundancy_step > 0.0 && std::isfinite(o.redundancy_step),
@@ -30,10 +30,10 @@ void checkInputs(const PandaIk& ik, const PivotSetup& setup, const PregraspOptio
           f + "PregraspOptions::refine_candidates must be >= 1, got " + std::to_string(o.refine_candidates));
   require(o.initial_step > 0.0 && o.max_step >= o.initial_step && o.min_step > 0.0 && o.min_step <= o.initial_step,
           f + "PregraspOptions steps must satisfy 0 < min_step <= initial_step <= max_step");
-  require(o.difference_step > 0.0, f + "PregraspOptions::difference_step must be > 0 rad, got " +
-                                       std::to_string(o.difference_step));
-  require(o.max_joint_jump > 0.0, f + "PregraspOptions::max_joint_jump must be > 0 rad, got " +
-                                      std::to_string(o.max_joint_jump));
+  require(o.difference_step > 0.0,
+          f + "PregraspOptions::difference_step must be > 0 rad, got " + std::to_string(o.difference_step));
+  require(o.max_joint_jump > 0.0,
+          f + "PregraspOptions::max_joint_jump must be > 0 rad, got " + std::to_string(o.max_joint_jump));
   require(o.min_improvement >= 0.0, f + "PregraspOptions::min_improvement must be >= 0");
   require(o.gravity.norm() > 0.0 && o.gravity.allFinite(), f + "PregraspOptions::gravity must be non-zero");
   if (o.cost.kind == PostureCostKind::joint_torque) {
@@ -182,8 +182,8 @@ Eigen::Vector2d minNormInHull(const std::vector<Eigen::Vector2d>& points) {
 
 void checkStart(const PandaIk& ik, const PivotSetup& setup, const GraspingPosture& start) {
   require(start.grasp_index < setup.handle_grasps.size(),
-          "refinePregraspPosture: start.grasp_index " + std::to_string(start.grasp_index) +
-              " is out of range for " + std::to_string(setup.handle_grasps.size()) + " handle grasps");
+          "refinePregraspPosture: start.grasp_index " + std::to_string(start.grasp_index) + " is out of range for " +
+              std::to_string(setup.handle_grasps.size()) + " handle grasps");
   require(start.q.size() == ik.model().dof(), "refinePregraspPosture: start.q has size " +
                                                   std::to_string(start.q.size()) + ", expected " +
                                                   std::to_string(ik.model().dof()));
@@ -357,11 +357,10 @@ twin::Pose rotatedObjectPose(const PivotSetup& setup, double angle, const Eigen:
   return R * setup.X_base_object;
 }
 
-twin::Pose graspTarget(const PivotSetup& setup, double angle, std::size_t grasp_index,
-                       const Eigen::Vector3d& gravity) {
-  require(grasp_index < setup.handle_grasps.size(),
-          "graspTarget: grasp_index " + std::to_string(grasp_index) + " is out of range for " +
-              std::to_string(setup.handle_grasps.size()) + " handle grasps");
+twin::Pose graspTarget(const PivotSetup& setup, double angle, std::size_t grasp_index, const Eigen::Vector3d& gravity) {
+  require(grasp_index < setup.handle_grasps.size(), "graspTarget: grasp_index " + std::to_string(grasp_index) +
+                                                        " is out of range for " +
+                                                        std::to_string(setup.handle_grasps.size()) + " handle grasps");
   return rotatedObjectPose(setup, angle, gravity) * setup.handle_grasps[grasp_index];
 }
 
@@ -382,8 +381,7 @@ std::optional<GraspingPosture> evaluateGraspingPosture(const PandaIk& ik, const 
 }
 
 std::vector<GraspingPosture> selectGraspingPostures(const PandaIk& ik, const PivotSetup& setup,
-                                                    const PregraspOptions& options,
-                                                    const PostureFilter& admissible) {
+                                                    const PregraspOptions& options, const PostureFilter& admissible) {
   checkInputs(ik, setup, options, "selectGraspingPostures");
   std::vector<GraspingPosture> best_per_angle;
   if (setup.handle_grasps.empty()) return best_per_angle;

@@ -23,9 +23,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 double degrees(double rad) { return rad * 180.0 / M_PI; }
 
@@ -107,8 +105,8 @@ struct MotionStages {
 /// `approach_from` when given (after a turning grasp), else at the plan's
 /// start; the path home always ends there.
 std::optional<PivotMotion> planMotion(PregraspContext& ctx, const PivotFrames& f, const GraspingPosture& target,
-                                      const twin::Pose& X_object_tool, double width, MotionStages& st,
-                                      std::string& why, const Eigen::VectorXd* approach_from = nullptr) {
+                                      const twin::Pose& X_object_tool, double width, MotionStages& st, std::string& why,
+                                      const Eigen::VectorXd* approach_from = nullptr) {
   const PregraspRotateParams& P = ctx.request.pregrasp_rotate;
   MotionContext& motion = ctx.motion;
   ArmChecker& chk = motion.checker;
@@ -135,8 +133,8 @@ std::optional<PivotMotion> planMotion(PregraspContext& ctx, const PivotFrames& f
     // wrist turns fast where the handle swings past the arm's side.
     o.track.max_joint_step = PregraspOptions{}.max_joint_jump;
     o.track.sweep.step = 0.01;
-    pivot = planPivotPath(*ctx.ik, f.X_base_object0, f.pivot_base, X_object_tool, target.object_angle, 0.0,
-                          target.q[6], target.q[6], target.q, validity(chk), o);
+    pivot = planPivotPath(*ctx.ik, f.X_base_object0, f.pivot_base, X_object_tool, target.object_angle, 0.0, target.q[6],
+                          target.q[6], target.q, validity(chk), o);
     chk.setIgnored({});
   }
   timed(st.pivot, t0);
@@ -161,8 +159,7 @@ std::optional<PivotMotion> planMotion(PregraspContext& ctx, const PivotFrames& f
     chk.setGripperWidth(gripper.max_width);
     chk.setIgnored({});
     chk.setMargin(motion.params.grasp_margin);
-    approach = approachToGrasp(*ctx.ik, X_base_tool0, motion.params.approach_distance, m.pivot.front(),
-                               validity(chk));
+    approach = approachToGrasp(*ctx.ik, X_base_tool0, motion.params.approach_distance, m.pivot.front(), validity(chk));
   }
   timed(st.reach, t0);
   if (!approach.solved()) {
@@ -372,8 +369,8 @@ PlanResult planPregraspRotate(PregraspContext& ctx) {
     const GripperGrasp& grasp = *handles.grasps.at(target.grasp_index);
     WorldGuard guard(world);
     world.setObjectPose(ctx.object.name, frames.X_W_object0);
-    found = planMotion(ctx, frames, target, handles.X_object_tool.at(target.grasp_index), grasp.width, st, last_why,
-                       from);
+    found =
+        planMotion(ctx, frames, target, handles.X_object_tool.at(target.grasp_index), grasp.width, st, last_why, from);
     if (found) chosen = std::move(refined);
   };
   const std::size_t tries = std::min(candidates.size(), P.max_candidates);
@@ -448,8 +445,8 @@ PlanResult planPregraspRotate(PregraspContext& ctx) {
   }
   if (!found) {
     if (direct_why.rfind("unreachable handle: ", 0) == 0) direct_why.erase(0, 20);
-    return fail("unreachable handle: " + direct_why + "; turning grasp: " +
-                (turning_why.empty() ? std::string("none tried") : turning_why));
+    return fail("unreachable handle: " + direct_why +
+                "; turning grasp: " + (turning_why.empty() ? std::string("none tried") : turning_why));
   }
 
   const GraspingPosture& target = *chosen.refined;
@@ -484,16 +481,19 @@ PlanResult planPregraspRotate(PregraspContext& ctx) {
     plan.actions.push_back(
         {"turn_release", twin::GripperCommand{twin::GripperCommand::Kind::open, t.opening, ctx.object.name}});
     plan.actions.push_back({"turn_retreat", timedTrajectory(motion, t.retreat, v)});
-    plan.actions.push_back({"turn_open", twin::GripperCommand{twin::GripperCommand::Kind::open, gripper.max_width, ""}});
+    plan.actions.push_back(
+        {"turn_open", twin::GripperCommand{twin::GripperCommand::Kind::open, gripper.max_width, ""}});
   }
   plan.actions.push_back({"approach", timedTrajectory(motion, found->approach, v)});
-  plan.actions.push_back({"grasp", twin::GripperCommand{twin::GripperCommand::Kind::close, grasp.width, ctx.object.name}});
+  plan.actions.push_back(
+      {"grasp", twin::GripperCommand{twin::GripperCommand::Kind::close, grasp.width, ctx.object.name}});
   twin::JointTrajectory turn = timedTrajectory(motion, found->pivot, P.pivot_velocity_scale);
   turn.held_object_on_support = true;
   plan.actions.push_back({"pivot", std::move(turn)});
   plan.actions.push_back({"lift_off", timedTrajectory(motion, found->lift, P.pivot_velocity_scale)});
   plan.actions.push_back({"set_down", timedTrajectory(motion, reversed(found->lift), P.pivot_velocity_scale)});
-  plan.actions.push_back({"release", twin::GripperCommand{twin::GripperCommand::Kind::open, gripper.max_width, ctx.object.name}});
+  plan.actions.push_back(
+      {"release", twin::GripperCommand{twin::GripperCommand::Kind::open, gripper.max_width, ctx.object.name}});
   plan.actions.push_back({"retreat", timedTrajectory(motion, found->retreat, v)});
   plan.actions.push_back({"return", timedTrajectory(motion, found->home, v)});
   result.plan = std::move(plan);

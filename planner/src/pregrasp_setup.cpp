@@ -8,9 +8,9 @@ namespace tandem::planner {
 ScenePivotSetup makeScenePivotSetup(const twin::Scene& scene, const twin::ObjectSpec& object,
                                     const std::vector<GripperGrasp>& grasps, const GripperGeometry& gripper,
                                     const HandleGraspOptions& options) {
-  if (!scene.robot.description) throw std::invalid_argument("makeScenePivotSetup: the scene's robot has no description");
-  const auto poses =
-      twin::linkPoses(*scene.robot.description, scene.robot.initial_joints, scene.robot.base_pose);
+  if (!scene.robot.description)
+    throw std::invalid_argument("makeScenePivotSetup: the scene's robot has no description");
+  const auto poses = twin::linkPoses(*scene.robot.description, scene.robot.initial_joints, scene.robot.base_pose);
   const auto base = poses.find(scene.robot.arm_base_link);
   if (base == poses.end()) {
     throw std::invalid_argument("makeScenePivotSetup: the robot has no link '" + scene.robot.arm_base_link + "'");

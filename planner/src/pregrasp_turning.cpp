@@ -21,9 +21,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 std::string degrees(double rad) {
   std::ostringstream s;
@@ -44,7 +42,8 @@ constexpr std::size_t kMaxStarts = 16;
 using ReachMemo = std::map<std::tuple<std::size_t, int, std::size_t>, PoseTrackResult>;
 
 /// The IK starts of a turning grasp's tool pose, nearest q_prev first.
-std::vector<Eigen::VectorXd> turnStarts(const PandaIk& ik, const twin::Pose& X_base_tool, const Eigen::VectorXd& q_prev) {
+std::vector<Eigen::VectorXd> turnStarts(const PandaIk& ik, const twin::Pose& X_base_tool,
+                                        const Eigen::VectorXd& q_prev) {
   SweepOptions so;
   so.step = kStartStep;
   std::vector<Eigen::VectorXd> starts = sweepRedundancy(ik, X_base_tool, so);
@@ -210,8 +209,9 @@ std::optional<TurnMotion> planOneTurn(PregraspContext& ctx, const PivotFrames& f
       }
     }
   }
-  if (depth == 0) fail = {"no turning grasp reachable", "no IK solution can turn the object " + degrees(a0) +
-                                                            " → " + degrees(a1) + " deg"};
+  if (depth == 0)
+    fail = {"no turning grasp reachable",
+            "no IK solution can turn the object " + degrees(a0) + " → " + degrees(a1) + " deg"};
   return std::nullopt;
 }
 
@@ -298,7 +298,8 @@ std::optional<std::vector<TurnMotion>> planTurns(PregraspContext& ctx, const Piv
     for (int oi = 0; oi < 2 && unreachable; ++oi) {
       for (std::size_t si = 0; si < starts.size() && unreachable; ++si) {
         const auto key = std::make_tuple(grasp_ids[gi], oi, si);
-        if (!memo.count(key)) memo.emplace(key, turnApproach(ctx, f.X_W_object0, X_base_tool0, openings[oi], starts[si], st));
+        if (!memo.count(key))
+          memo.emplace(key, turnApproach(ctx, f.X_W_object0, X_base_tool0, openings[oi], starts[si], st));
         unreachable = !memo.at(key).solved();
       }
     }

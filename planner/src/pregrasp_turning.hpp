@@ -24,8 +24,8 @@ namespace tandem::planner::detail {
 /// The frames of the pivot, fixed for one plan.
 struct PivotFrames {
   twin::Pose X_W_base, X_base_W, X_W_object0, X_base_object0;  ///< object at angle 0
-  Eigen::Vector3d pivot_W, pivot_base;  ///< a point on the vertical axis, on the support, m
-  std::string support;                  ///< the body the object slides on
+  Eigen::Vector3d pivot_W, pivot_base;                         ///< a point on the vertical axis, on the support, m
+  std::string support;                                         ///< the body the object slides on
 };
 
 /// The object at X_W_object held at q with the gripper at `width`; the
@@ -43,8 +43,8 @@ struct TurnMotion {
   /// Free path from the previous configuration (gripper checked at its
   /// widest), then the straight approach (gripper at `opening`).
   std::vector<Eigen::VectorXd> approach;
-  std::vector<Eigen::VectorXd> pivot;     ///< held, angle_from → angle_to
-  std::vector<Eigen::VectorXd> retreat;   ///< released, straight back from the grasp
+  std::vector<Eigen::VectorXd> pivot;    ///< held, angle_from → angle_to
+  std::vector<Eigen::VectorXd> retreat;  ///< released, straight back from the grasp
 };
 
 /// The stages of the turning route, reported in order.
@@ -72,8 +72,7 @@ struct TurningStages {
 /// could even be reached where the object stands (no other target helps).
 /// The world is left as found.
 [[nodiscard]] std::optional<std::vector<TurnMotion>> planTurns(PregraspContext& ctx, const PivotFrames& f,
-                                                               const std::vector<std::size_t>& grasp_ids,
-                                                               double target, TurningStages& st, std::string& why,
-                                                               bool& unreachable);
+                                                               const std::vector<std::size_t>& grasp_ids, double target,
+                                                               TurningStages& st, std::string& why, bool& unreachable);
 
 }  // namespace tandem::planner::detail

@@ -27,8 +27,8 @@ void addInertial(BodyInertial& body, double m, const Eigen::Vector3d& c, const E
 
 }  // namespace
 
-RobotModel::RobotModel(const twin::RobotDescription& robot, const std::string& base_link,
-                       const std::string& tip_link, const twin::Pose& X_tip_tool)
+RobotModel::RobotModel(const twin::RobotDescription& robot, const std::string& base_link, const std::string& tip_link,
+                       const twin::Pose& X_tip_tool)
     : chain_(robot, base_link, tip_link, X_tip_tool), robot_name_(robot.name) {
   std::unordered_map<std::string, const Joint*> by_child, by_name;
   std::unordered_map<std::string, std::vector<const Joint*>> children;
@@ -114,8 +114,7 @@ RobotModel::RobotModel(const twin::RobotDescription& robot, const std::string& b
       if (on_path.count(j->child_link)) continue;
       double frozen = 0.0;
       if (j->mimic) frozen = j->mimic->offset;
-      const Pose X = place.X_body_link * j->origin *
-                     (j->movable() ? twin::jointMotion(*j, frozen) : Pose::Identity());
+      const Pose X = place.X_body_link * j->origin * (j->movable() ? twin::jointMotion(*j, frozen) : Pose::Identity());
       links_[j->child_link] = LinkPlace{place.body, X};
       link_order_.push_back(j->child_link);
       stack.push_back(j->child_link);
@@ -152,8 +151,8 @@ void RobotModel::checkData(const RobotData& data, const char* what) const {
   if (static_cast<int>(data.X_base_body.size()) != segments() || data.axis.cols() != segments() ||
       data.J.cols() != dof() || data.q.size() != dof()) {
     throw std::invalid_argument(std::string("RobotModel::") + what +
-                                ": the RobotData was not made by this model's makeData() (chain '" +
-                                chain_.baseLink() + "' -> '" + chain_.tipLink() + "')");
+                                ": the RobotData was not made by this model's makeData() (chain '" + chain_.baseLink() +
+                                "' -> '" + chain_.tipLink() + "')");
   }
 }
 
@@ -189,9 +188,8 @@ twin::Pose RobotModel::linkPose(const RobotData& data, const std::string& link) 
   checkData(data, "linkPose");
   auto it = links_.find(link);
   if (it == links_.end()) {
-    throw std::invalid_argument("RobotModel::linkPose: link '" + link + "' is not on the chain '" +
-                                chain_.baseLink() + "' -> '" + chain_.tipLink() +
-                                "' nor attached to it");
+    throw std::invalid_argument("RobotModel::linkPose: link '" + link + "' is not on the chain '" + chain_.baseLink() +
+                                "' -> '" + chain_.tipLink() + "' nor attached to it");
   }
   const LinkPlace& p = it->second;
   return p.body < 0 ? p.X_body_link : data.X_base_body[p.body] * p.X_body_link;

@@ -45,8 +45,10 @@ double entryInto(const Polytope& p, const Vector3d& from, const Vector3d& dir) {
       continue;
     }
     const double t = num / denom;
-    if (denom < 0) t_in = std::max(t_in, t);
-    else t_out = std::min(t_out, t);
+    if (denom < 0)
+      t_in = std::max(t_in, t);
+    else
+      t_out = std::min(t_out, t);
     if (t_in >= t_out) return std::numeric_limits<double>::infinity();
   }
   return t_in > 0.0 ? t_in : std::numeric_limits<double>::infinity();
@@ -64,8 +66,10 @@ bool segmentMeets(const Polytope& p, const Vector3d& from, const Vector3d& dir, 
       continue;
     }
     const double t = num / denom;
-    if (denom < 0) t_in = std::max(t_in, t);
-    else t_out = std::min(t_out, t);
+    if (denom < 0)
+      t_in = std::max(t_in, t);
+    else
+      t_out = std::min(t_out, t);
     if (t_in > t_out) return false;
   }
   return true;
@@ -105,8 +109,7 @@ bool Polytope::contains(const Eigen::Vector3d& p) const {
   return !planes.empty();
 }
 
-bool segmentHitsBox(const Vector3d& from, const Vector3d& dir, double t_max, const Vector3d& lo,
-                    const Vector3d& hi) {
+bool segmentHitsBox(const Vector3d& from, const Vector3d& dir, double t_max, const Vector3d& lo, const Vector3d& hi) {
   double t0 = 0.0;
   double t1 = t_max;
   for (int a = 0; a < 3; ++a) {
@@ -223,8 +226,8 @@ bool SightLines::clear(const twin::World& world, const Vector3d& eye, const Vect
   bool maybe = false;
   for (std::size_t k = 0; k < hit_count && !maybe; ++k) {
     const Occluder& o = occluders_[hit_scratch_[k]];
-    maybe = o.outer.empty() ||
-            std::any_of(o.outer.begin(), o.outer.end(), [&](const Polytope& p) { return segmentMeets(p, eye, dir, f_in); });
+    maybe = o.outer.empty() || std::any_of(o.outer.begin(), o.outer.end(),
+                                           [&](const Polytope& p) { return segmentMeets(p, eye, dir, f_in); });
   }
   if (!maybe) {
     ++stats.rays_clear;

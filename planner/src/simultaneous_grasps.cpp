@@ -48,8 +48,7 @@ std::vector<SimultaneousPair> computeSimultaneousGrasps(const std::vector<Grippe
                                                         const SimultaneousOptions& options) {
   if (options.min_clearance < 0.0 || options.gripper_clearance < 0.0 || options.hand_clearance < 0.0 ||
       !(options.room_scale > 0.0)) {
-    throw std::invalid_argument(
-        "computeSimultaneousGrasps: clearances must be >= 0 and room_scale > 0");
+    throw std::invalid_argument("computeSimultaneousGrasps: clearances must be >= 0 and room_scale > 0");
   }
   if (options.max_pairs == 0) return {};
   // Envelopes once per grasp, not once per pair.

@@ -29,8 +29,7 @@ double leftDistance(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Ei
 // edges, positive inside; it stops at the first edge closer than `stop`
 // (returning that edge's distance). Face vertices wind counter-clockwise
 // seen from outside, so the inside of edge a→b is along n × (b − a).
-double insideDistance(const twin::ConvexHull& hull, const twin::HullFace& face, const Eigen::Vector3d& q,
-                      double stop) {
+double insideDistance(const twin::ConvexHull& hull, const twin::HullFace& face, const Eigen::Vector3d& q, double stop) {
   double d_min = std::numeric_limits<double>::infinity();
   const std::size_t m = face.vertices.size();
   for (std::size_t i = 0; i < m; ++i) {
@@ -83,7 +82,7 @@ std::vector<StablePlacement> computeStablePlacements(const twin::TriangleMesh& m
   for (std::size_t f = 0; f < hull.faces.size(); ++f) {
     const twin::HullFace& face = hull.faces[f];
     const Eigen::Vector3d& n = face.normal;
-    const double h = face.offset - n.dot(com);  // COM height above the facet plane (m)
+    const double h = face.offset - n.dot(com);   // COM height above the facet plane (m)
     if (!(h > 0.0)) continue;                    // COM on or outside this facet's plane: not a support
     const Eigen::Vector3d c_proj = com + h * n;  // COM projected onto the facet plane, object frame
     // "Strictly inside": the margin must be exceeded, so margin 0 still

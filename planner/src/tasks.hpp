@@ -85,7 +85,7 @@ struct PregraspContext {
   MotionContext& motion;
   const RobotModel& model;
   const PandaIk* ik;
-  std::string ik_missing;  ///< why ik is null
+  std::string ik_missing;     ///< why ik is null
   GripperGeometry gripper{};  ///< the hand's box model (turning grasps must clear the support with it)
 };
 

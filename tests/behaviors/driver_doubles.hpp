@@ -44,7 +44,7 @@ class ForwardingDriver : public tandem::hw::Driver {
 
   [[nodiscard]] const tandem::twin::World& simulatedWorld() const { return inner_->simulatedWorld(); }
 
-  int executes{0};                    ///< execute() calls, failed ones included
+  int executes{0};                     ///< execute() calls, failed ones included
   std::vector<std::string> closed_on;  ///< the object of every close command
 
  protected:
@@ -56,7 +56,8 @@ class FailingExecuteDriver : public ForwardingDriver {
  public:
   FailingExecuteDriver(const tandem::twin::Scene& scene, int failures) : ForwardingDriver(scene), failures_(failures) {}
 
-  [[nodiscard]] tandem::hw::Status execute(const tandem::twin::JointTrajectory& t, const tandem::hw::FeedbackFn& feedback = {},
+  [[nodiscard]] tandem::hw::Status execute(const tandem::twin::JointTrajectory& t,
+                                           const tandem::hw::FeedbackFn& feedback = {},
                                            const tandem::hw::CancelToken* cancel = nullptr) override {
     if (failures_ > 0) {
       --failures_;
@@ -86,7 +87,8 @@ class DisconnectingDriver : public ForwardingDriver {
     if (!connected_) return {lost(), {}};
     return ForwardingDriver::observe();
   }
-  [[nodiscard]] tandem::hw::Status execute(const tandem::twin::JointTrajectory& t, const tandem::hw::FeedbackFn& feedback = {},
+  [[nodiscard]] tandem::hw::Status execute(const tandem::twin::JointTrajectory& t,
+                                           const tandem::hw::FeedbackFn& feedback = {},
                                            const tandem::hw::CancelToken* cancel = nullptr) override {
     if (armed_) connected_ = false;
     if (!connected_) return lost();
@@ -119,7 +121,8 @@ class SlipOnReleaseDriver : public ForwardingDriver {
     applyPendingSlip();
     return ForwardingDriver::observe();
   }
-  [[nodiscard]] tandem::hw::Status execute(const tandem::twin::JointTrajectory& t, const tandem::hw::FeedbackFn& feedback = {},
+  [[nodiscard]] tandem::hw::Status execute(const tandem::twin::JointTrajectory& t,
+                                           const tandem::hw::FeedbackFn& feedback = {},
                                            const tandem::hw::CancelToken* cancel = nullptr) override {
     tandem::hw::Status s = ForwardingDriver::execute(t, feedback, cancel);
     applyPendingSlip();
@@ -161,7 +164,8 @@ class FeedbackOffsetDriver : public ForwardingDriver {
   FeedbackOffsetDriver(const tandem::twin::Scene& scene, std::string joint, double offset)
       : ForwardingDriver(scene), joint_(std::move(joint)), offset_(offset) {}
 
-  [[nodiscard]] tandem::hw::Status execute(const tandem::twin::JointTrajectory& t, const tandem::hw::FeedbackFn& feedback = {},
+  [[nodiscard]] tandem::hw::Status execute(const tandem::twin::JointTrajectory& t,
+                                           const tandem::hw::FeedbackFn& feedback = {},
                                            const tandem::hw::CancelToken* cancel = nullptr) override {
     auto shifted = [&](const tandem::hw::ExecutionFeedback& fb) {
       tandem::hw::ExecutionFeedback out = fb;

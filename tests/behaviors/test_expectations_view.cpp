@@ -43,7 +43,8 @@ ExpectationResult checkOne(const twin::ObjectExpectation& e, const twin::World& 
   const std::vector<ExpectationResult> r = checkExpectations(expect(e), world, RunReport{});
   EXPECT_EQ(r.size(), 1u);
   if (r.empty()) return {};
-  std::printf("  %s %s: %s\n", r.front().check.c_str(), r.front().passed ? "passed" : "failed", r.front().detail.c_str());
+  std::printf("  %s %s: %s\n", r.front().check.c_str(), r.front().passed ? "passed" : "failed",
+              r.front().detail.c_str());
   return r.front();
 }
 
@@ -129,8 +130,8 @@ TEST(FacesEyeExpectation, TheRobotsArmOccludesToo) {
   twin::Scene scene = tandem_test::tableScene();
   // The TCP 12 cm in front of the cube, on alice's side, at its height: the
   // hand sits in the line of sight.
-  scene.robot.initial_joints = tandem_test::armConfiguration(
-      scene, tandem_test::topDownTcp(kCubeCentre + Eigen::Vector3d(0.12, 0.0, 0.08)));
+  scene.robot.initial_joints =
+      tandem_test::armConfiguration(scene, tandem_test::topDownTcp(kCubeCentre + Eigen::Vector3d(0.12, 0.0, 0.08)));
   const twin::World world(scene);
   twin::ObjectExpectation e;
   e.faces_eye = "alice";
@@ -205,13 +206,15 @@ TEST(TopTiltExpectation, UprightAndLyingCube) {
   EXPECT_TRUE(mentions(r.detail, "top 0.0 deg from world up, max 5.0 deg")) << r.detail;
 
   // Tilted 30° about y, then laid on its side (90° about x).
-  scene.objects[0].pose = makePose(kCubeCentre, Eigen::Quaterniond(Eigen::AngleAxisd(30.0 * kDeg, Eigen::Vector3d::UnitY())));
+  scene.objects[0].pose =
+      makePose(kCubeCentre, Eigen::Quaterniond(Eigen::AngleAxisd(30.0 * kDeg, Eigen::Vector3d::UnitY())));
   const twin::World tilted(scene);
   r = checkOne(e, tilted);
   EXPECT_FALSE(r.passed);
   EXPECT_TRUE(mentions(r.detail, "top 30.0 deg")) << r.detail;
 
-  scene.objects[0].pose = makePose(kCubeCentre, Eigen::Quaterniond(Eigen::AngleAxisd(90.0 * kDeg, Eigen::Vector3d::UnitX())));
+  scene.objects[0].pose =
+      makePose(kCubeCentre, Eigen::Quaterniond(Eigen::AngleAxisd(90.0 * kDeg, Eigen::Vector3d::UnitX())));
   const twin::World lying(scene);
   twin::ObjectExpectation side;
   side.min_top_tilt = 80.0 * kDeg;

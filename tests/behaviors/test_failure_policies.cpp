@@ -50,7 +50,8 @@ TEST(FailurePolicies, RetryReplansAndSucceedsAfterAFailedExecute) {
   int trajectories = 0;
   for (const auto& a : step.plan->actions) trajectories += std::holds_alternative<tt::JointTrajectory>(a.command);
   EXPECT_EQ(driver.executes, 1 + trajectories);
-  EXPECT_LT((driver.simulatedWorld().objectPose("mug").translation() - step.plan->X_W_place.translation()).norm(), 0.01);
+  EXPECT_LT((driver.simulatedWorld().objectPose("mug").translation() - step.plan->X_W_place.translation()).norm(),
+            0.01);
 }
 
 TEST(FailurePolicies, RetryGivesUpAfterNMoreAttempts) {

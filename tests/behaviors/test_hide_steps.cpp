@@ -14,7 +14,6 @@
 
 #include <cmath>
 
-
 namespace tandem::behaviors {
 namespace {
 
@@ -89,12 +88,16 @@ TEST(HideRun, BothObjectsEndHiddenTheBookLaidDown) {
     ASSERT_TRUE(top.has_value()) << name;
     EXPECT_EQ(top->body, "support/table") << name;
     const twin::Pose X = world.objectPose(name);
-    const double fraction = scorer.score(planner::visibilityTarget(s.scene, name), X, planner::eyeCamera(alice)).visible_fraction;
+    const double fraction =
+        scorer.score(planner::visibilityTarget(s.scene, name), X, planner::eyeCamera(alice)).visible_fraction;
     EXPECT_LE(fraction, 0.05) << name;
-    EXPECT_LT((X.translation() - report.steps[name == std::string("book") ? 1 : 0].plan->X_W_place.translation()).norm(), 0.01)
+    EXPECT_LT(
+        (X.translation() - report.steps[name == std::string("book") ? 1 : 0].plan->X_W_place.translation()).norm(),
+        0.01)
         << name << " settled away from its placement";
   }
-  const double small_box_tilt = std::acos((world.objectPose("small_box").linear() * s.scene.findObject("small_box")->top).z());
+  const double small_box_tilt =
+      std::acos((world.objectPose("small_box").linear() * s.scene.findObject("small_box")->top).z());
   const double book_tilt = std::acos((world.objectPose("book").linear() * s.scene.findObject("book")->top).z());
   EXPECT_LT(small_box_tilt, 10.0 * M_PI / 180.0);
   EXPECT_GT(book_tilt, 60.0 * M_PI / 180.0);

@@ -56,7 +56,7 @@ TEST(HoldParams, OutOfRangeAnglesAreRejected) {
 
 TEST(HoldParams, AnEmptyBoxOfHoldPointsNamesTheKey) {
   tandem_test::expectBadStepParam(tandem_test::scenarioFile("show_horse.yaml"), 0, "max_distance", 0.30,
-                 "expected max_distance (0.300000) above min_distance (0.350000)");
+                                  "expected max_distance (0.300000) above min_distance (0.350000)");
 }
 
 TEST(HoldParams, GiveOnlyNameIsUnknownToShow) {

@@ -115,9 +115,7 @@ TEST(Journal, ABadFileIsRejectedWithAClearMessage) {
   try {
     tb::RunJournal j(missing, tb::RunJournal::Mode::open_existing);
     FAIL() << "expected a JournalError";
-  } catch (const tb::JournalError& e) {
-    EXPECT_EQ(std::string(e.what()), missing + ": no such journal file");
-  }
+  } catch (const tb::JournalError& e) { EXPECT_EQ(std::string(e.what()), missing + ": no such journal file"); }
   EXPECT_FALSE(fs::exists(missing));
 
   const std::string empty = freshPath("empty");

@@ -130,8 +130,8 @@ TEST(PregraspInsertion, LowDirectMarginInsertsTheRotationAndTheStepSucceeds) {
 }
 
 TEST(PregraspInsertion, HandleFacingAwayFailsDirectlyAndTheInsertedRotationSaysWhyItCannotHelp) {
-  const twin::Scenario s = twin::loadScenario(std::string(TANDEM_TEST_DATA_DIR) + "/scenarios/pregrasp_handle_away.yaml",
-                                              twin::AssetResolver{});
+  const twin::Scenario s = twin::loadScenario(
+      std::string(TANDEM_TEST_DATA_DIR) + "/scenarios/pregrasp_handle_away.yaml", twin::AssetResolver{});
   hw::TwinDriver driver(s.scene);
   Sequencer seq(s, driver);
   const twin::Pose before = driver.observe().observation.objects.at("kettle");
@@ -152,7 +152,6 @@ TEST(PregraspInsertion, HandleFacingAwayFailsDirectlyAndTheInsertedRotationSaysW
   EXPECT_LE((driver.observe().observation.objects.at("kettle").translation() - before.translation()).norm(), 1e-3);
   EXPECT_FALSE(report.success);
 }
-
 
 /// The signed turn (rad) about world z from orientation A to B.
 double yawChange(const twin::Pose& A, const twin::Pose& B) {
@@ -214,7 +213,8 @@ TEST(PregraspTurning, TwinTurnsTheKettleByTheTurningGraspThenLiftsItByTheHandle)
       // Held by its handle: the gripper's TCP is at the plan's handle grasp
       // on the kettle as it is now (within the grasp spring's few mm), and
       // that grasp is out on the handle, > 11 cm from the pivot axis.
-      const twin::Pose X_W_tcp = driver.simulatedWorld().linkPose(s.scene.robot.arm_tip_link) * s.scene.robot.tool_offset;
+      const twin::Pose X_W_tcp =
+          driver.simulatedWorld().linkPose(s.scene.robot.arm_tip_link) * s.scene.robot.tool_offset;
       const twin::Pose X_W_grasp = now * plan.X_object_tool;
       EXPECT_LT((X_W_tcp.translation() - X_W_grasp.translation()).norm(), 0.005);
       EXPECT_GT((X_W_grasp.translation() - now * kettle.com).head<2>().norm(), 0.11);
@@ -223,7 +223,6 @@ TEST(PregraspTurning, TwinTurnsTheKettleByTheTurningGraspThenLiftsItByTheHandle)
   EXPECT_EQ(turns_released, plan.turning_grasps.size());
   EXPECT_TRUE(lifted);
 }
-
 
 // The same plan as a sequence step: the report's plan says which turning
 // grasps turned the kettle and by how much, and the step's pivot is the

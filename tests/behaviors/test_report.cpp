@@ -24,7 +24,8 @@ tb::RunReport sampleReport() {
   s.status = tb::StepStatus::succeeded;
   tandem::planner::Plan p;
   p.support = "support/table";
-  p.X_W_place = tandem::twin::makePose({0.7, -0.2, 0.742}, Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ())));
+  p.X_W_place =
+      tandem::twin::makePose({0.7, -0.2, 0.742}, Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ())));
   s.plan = p;
   tandem::planner::StageReport st("places_PL");
   st.in = 10;

@@ -46,8 +46,9 @@ TEST(Sequencer, RunsTheDemoAndUpdatesTheWorldAfterEachStep) {
   EXPECT_TRUE(r.steps[2].world_after.at("mug").isApprox(r.steps[0].world_after.at("mug"), 1e-3));
   // The belief world mirrors the driver's simulated world.
   for (const auto& o : s.scene.objects) {
-    EXPECT_LT((seq.belief().objectPose(o.name).translation() -
-               driver.simulatedWorld().objectPose(o.name).translation()).norm(), 1e-9);
+    EXPECT_LT((seq.belief().objectPose(o.name).translation() - driver.simulatedWorld().objectPose(o.name).translation())
+                  .norm(),
+              1e-9);
   }
 }
 

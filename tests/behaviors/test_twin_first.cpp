@@ -65,9 +65,10 @@ TEST(TwinFirst, DryRunPassesAndIsRecorded) {
   EXPECT_LT(*step.dry_run->position_error, 0.01);
   EXPECT_EQ(step.dry_run->rested_on, step.plan->support);
   // The clone predicted the real outcome to within a millimetre.
-  EXPECT_LT(std::abs(*step.dry_run->position_error -
-                     (driver.simulatedWorld().objectPose("mug").translation() - step.plan->X_W_place.translation()).norm()),
-            1e-3);
+  EXPECT_LT(
+      std::abs(*step.dry_run->position_error -
+               (driver.simulatedWorld().objectPose("mug").translation() - step.plan->X_W_place.translation()).norm()),
+      1e-3);
   const auto j = nlohmann::json::parse(tb::reportJson(r));
   EXPECT_EQ(j["steps"][0]["dry_run"]["passed"], true);
   EXPECT_GT(j["steps"][0]["dry_run"]["ms"].get<double>(), 0.0);
@@ -150,7 +151,8 @@ TEST(TwinFirst, ASlipWithRetryReplansFromTheObservedPose) {
   // The second plan started from where the mug was seen after the slip, not
   // where the first plan put it.
   EXPECT_NEAR((mug_at_plan[1] - planned_place[0]).norm(), 0.05, 0.005);
-  EXPECT_LT((driver.simulatedWorld().objectPose("mug").translation() - step.plan->X_W_place.translation()).norm(), 0.01);
+  EXPECT_LT((driver.simulatedWorld().objectPose("mug").translation() - step.plan->X_W_place.translation()).norm(),
+            0.01);
   EXPECT_EQ(driver.closed_on, (std::vector<std::string>{"mug", "mug"}));
 }
 

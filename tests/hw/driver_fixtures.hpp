@@ -16,12 +16,12 @@ inline constexpr double kCubeRestZ = kTableTopZ + 0.5 * kCubeSize;  // m
 /// Configurations of the table scene, found once by IK.
 struct Configurations {
   tandem::twin::JointPositions ready;
-  tandem::twin::JointPositions pregrasp;    // TCP 10 cm above the cube's centre, top-down
-  tandem::twin::JointPositions grasp;       // TCP at the cube's centre
-  tandem::twin::JointPositions lift;        // TCP 15 cm above the grasp
-  tandem::twin::JointPositions place_above; // TCP 15 cm above the place point
-  tandem::twin::JointPositions place;       // the cube's bottom 5 mm above the table at (0.45, −0.25)
-  tandem::twin::JointPositions into_table;  // TCP 4 cm below the table top at (0.45, 0.30)
+  tandem::twin::JointPositions pregrasp;     // TCP 10 cm above the cube's centre, top-down
+  tandem::twin::JointPositions grasp;        // TCP at the cube's centre
+  tandem::twin::JointPositions lift;         // TCP 15 cm above the grasp
+  tandem::twin::JointPositions place_above;  // TCP 15 cm above the place point
+  tandem::twin::JointPositions place;        // the cube's bottom 5 mm above the table at (0.45, −0.25)
+  tandem::twin::JointPositions into_table;   // TCP 4 cm below the table top at (0.45, 0.30)
 };
 
 inline const Configurations& configurations() {
@@ -46,8 +46,7 @@ inline const Configurations& configurations() {
 
 /// A trajectory over the seven arm joints through `points`, `dt` seconds
 /// apart starting at t = 0.
-inline tandem::twin::JointTrajectory through(const std::vector<tandem::twin::JointPositions>& points,
-                                             double dt = 1.0) {
+inline tandem::twin::JointTrajectory through(const std::vector<tandem::twin::JointPositions>& points, double dt = 1.0) {
   tandem::twin::JointTrajectory t;
   t.joint_names = pandaArmJoints();
   for (std::size_t k = 0; k < points.size(); ++k) {
@@ -63,8 +62,7 @@ inline tandem::twin::JointTrajectory through(const std::vector<tandem::twin::Joi
 
 /// The largest |actual − expected| over the joints of `expected` (rad);
 /// infinite when `actual` lacks one.
-inline double maxJointError(const tandem::twin::JointPositions& actual,
-                            const tandem::twin::JointPositions& expected) {
+inline double maxJointError(const tandem::twin::JointPositions& actual, const tandem::twin::JointPositions& expected) {
   double e = 0.0;
   for (const auto& [name, value] : expected) {
     const auto it = actual.find(name);

@@ -153,9 +153,7 @@ TEST(GrpcConnectionTest, ReconnectsWithBackoffWhenTheServerComesBack) {
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     try {
       server = std::make_unique<TwinServer>(tandem_test::tableScene(), again);
-    } catch (const std::exception& e) {
-      restart_error = e.what();
-    }
+    } catch (const std::exception& e) { restart_error = e.what(); }
   });
   const ObserveResult r = driver.observe();  // retried with backoff meanwhile
   restart.join();
@@ -177,9 +175,10 @@ SelfSigned makeSelfSigned() {
   std::filesystem::create_directories(s.dir);
   s.cert = s.dir + "/cert.pem";
   s.key = s.dir + "/key.pem";
-  const std::string cmd = "openssl req -x509 -newkey rsa:2048 -nodes -days 1 -subj /CN=localhost"
-                          " -addext subjectAltName=IP:127.0.0.1,DNS:localhost -keyout " +
-                          s.key + " -out " + s.cert + " >/dev/null 2>&1";
+  const std::string cmd =
+      "openssl req -x509 -newkey rsa:2048 -nodes -days 1 -subj /CN=localhost"
+      " -addext subjectAltName=IP:127.0.0.1,DNS:localhost -keyout " +
+      s.key + " -out " + s.cert + " >/dev/null 2>&1";
   if (std::system(cmd.c_str()) != 0) return {};
   return s;
 }

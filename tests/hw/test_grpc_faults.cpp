@@ -19,8 +19,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using tandem_test::configurations;
 using tandem_test::maxJointError;
-using tandem_test::servedTwinOptions;
 using tandem_test::ServedTwin;
+using tandem_test::servedTwinOptions;
 using tandem_test::through;
 using tandem_test::urlOf;
 
@@ -124,7 +124,8 @@ TEST(GrpcFaultTest, AStallIsATimeoutAndTheRobotStaysStopped) {
   ServedTwin twin(tandem_test::tableScene(), so, co);
   double last_feedback = -1.0;
   const Clock::time_point start = Clock::now();
-  const Status s = twin.execute(reachForTheCube(), [&](const ExecutionFeedback& f) { last_feedback = f.time_from_start; });
+  const Status s =
+      twin.execute(reachForTheCube(), [&](const ExecutionFeedback& f) { last_feedback = f.time_from_start; });
   const double elapsed = secondsSince(start);
   EXPECT_EQ(s.code, ErrorCode::timeout) << toString(s.code) << ": " << s.message;
   EXPECT_LT(last_feedback, 0.5);
@@ -141,7 +142,11 @@ TEST(GrpcFaultTest, CancelIsAbortedAndTheRobotStops) {
   ServedTwin twin(tandem_test::tableScene(), so);
   CancelToken cancel;
   const Status s = twin.execute(
-      reachForTheCube(), [&](const ExecutionFeedback& f) { if (f.time_from_start >= 0.5) cancel.cancel(); }, &cancel);
+      reachForTheCube(),
+      [&](const ExecutionFeedback& f) {
+        if (f.time_from_start >= 0.5) cancel.cancel();
+      },
+      &cancel);
   EXPECT_EQ(s.code, ErrorCode::aborted) << s.message;
   const auto [a, b] = jointsTwice(twin, std::chrono::milliseconds(100));
   EXPECT_EQ(a, b);

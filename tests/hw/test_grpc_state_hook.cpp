@@ -17,8 +17,8 @@ namespace {
 
 using tandem_test::configurations;
 using tandem_test::maxJointError;
-using tandem_test::servedTwinOptions;
 using tandem_test::ServedTwin;
+using tandem_test::servedTwinOptions;
 using tandem_test::through;
 
 /// The observations handed to on_state, collected from the gRPC threads.
@@ -82,7 +82,10 @@ TEST(GrpcStateHookTest, ACancelledTrajectoryReportsWhereTheRobotStopped) {
   CancelToken cancel;
   const Status s = twin.execute(
       through({configurations().ready, configurations().pregrasp, configurations().grasp}),
-      [&](const ExecutionFeedback& f) { if (f.time_from_start >= 0.5) cancel.cancel(); }, &cancel);
+      [&](const ExecutionFeedback& f) {
+        if (f.time_from_start >= 0.5) cancel.cancel();
+      },
+      &cancel);
   EXPECT_EQ(s.code, ErrorCode::aborted) << s.message;
   const twin::JointPositions stopped = twin.observe().observation.joints;
   const std::vector<twin::Observation> states = log.snapshot();

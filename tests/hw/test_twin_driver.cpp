@@ -212,9 +212,7 @@ TEST_P(DriverConformanceTest, ValidTrajectoryEndsAtItsLastPointWithIncreasingFee
   EXPECT_LT(maxJointError(feedback.back().positions, c.grasp), 1e-9);
   // Feedback at the middle waypoint's time reports (about) that waypoint.
   for (const auto& f : feedback) {
-    if (std::abs(f.time_from_start - 1.0) < 1e-9) {
-      EXPECT_LT(maxJointError(f.positions, c.pregrasp), 1e-6);
-    }
+    if (std::abs(f.time_from_start - 1.0) < 1e-9) { EXPECT_LT(maxJointError(f.positions, c.pregrasp), 1e-6); }
   }
 }
 
@@ -281,7 +279,7 @@ TEST_P(DriverConformanceTest, GraspCarryAndReleaseTheCube) {
   EXPECT_NEAR(cube.translation().x(), 0.45, 0.005);
   EXPECT_NEAR(cube.translation().y(), -0.25, 0.005);
   EXPECT_NEAR(cube.translation().z(), kCubeRestZ, 0.003);  // resting on the table
-  EXPECT_GT(cube.linear().col(2).z(), 0.999);               // and upright
+  EXPECT_GT(cube.linear().col(2).z(), 0.999);              // and upright
   EXPECT_NEAR(o.gripper_width, 0.08, 1e-3);
 
   // Released, it no longer follows the arm.
@@ -344,7 +342,8 @@ TEST(TwinDriverTest, InitialGripperWidthIsTheDistanceBetweenTheFingers) {
   // The scene opens each finger 0.04 m (panda_finger_joint2 mimics joint1).
   TwinDriver driver(tandem_test::tableScene());
   const twin::World& w = driver.simulatedWorld();
-  const double pads = (w.linkPose("panda_leftfinger").translation() - w.linkPose("panda_rightfinger").translation()).norm();
+  const double pads =
+      (w.linkPose("panda_leftfinger").translation() - w.linkPose("panda_rightfinger").translation()).norm();
   EXPECT_NEAR(pads, 0.08, 1e-12);
   EXPECT_NEAR(driver.observe().observation.gripper_width, 0.08, 1e-12);
 }
@@ -370,7 +369,8 @@ TEST(TwinDriverTest, CloseAttachesTheCubeToTheTipLinkOfTheSimulatedWorld) {
   const twin::World& w = driver.simulatedWorld();
   EXPECT_EQ(w.heldObject(), std::optional<std::string>("cube"));
   // The fingers closed onto the cube's faces.
-  const double pads = (w.linkPose("panda_leftfinger").translation() - w.linkPose("panda_rightfinger").translation()).norm();
+  const double pads =
+      (w.linkPose("panda_leftfinger").translation() - w.linkPose("panda_rightfinger").translation()).norm();
   EXPECT_NEAR(pads, kCubeSize, 1e-9);
   EXPECT_FALSE(w.robotInCollision(-0.005));
 }
@@ -383,8 +383,8 @@ TEST(TwinDriverTest, CarriedCubePushedIntoTheTableAborts) {
   ASSERT_TRUE(driver.gripper({twin::GripperCommand::Kind::close, kCubeSize, "cube"}).ok());
   // 1 cm lower: the cube's bottom goes into the table, the finger tips (9 mm
   // beyond the TCP, 16 mm above the cube's bottom) stay clear of it.
-  const JointPositions deeper = tandem_test::armConfiguration(
-      scene, tandem_test::topDownTcp({0.45, 0.0, kCubeRestZ - 0.01}), c.grasp);
+  const JointPositions deeper =
+      tandem_test::armConfiguration(scene, tandem_test::topDownTcp({0.45, 0.0, kCubeRestZ - 0.01}), c.grasp);
   const Status s = driver.execute(through({c.grasp, deeper}));
   EXPECT_EQ(s.code, ErrorCode::aborted) << s.message;
   EXPECT_NE(s.message.find("object/cube"), std::string::npos) << s.message;

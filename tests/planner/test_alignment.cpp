@@ -54,19 +54,22 @@ TEST(Alignment, TurnsAboutTheTopAndTheFrontGiveTheirAngles) {
   const Eigen::Matrix3d facing = rot(std::numbers::pi, Eigen::Vector3d::UnitZ());
   const Eigen::Vector3d p{1.0, 0.0, 1.2};
   // 90° about the top: the front points sideways, the top stays up.
-  AlignmentAngles a = objectAlignment(frontXTopZ(), makePose(p, Eigen::Quaterniond(facing * rot(90 * kDeg, Eigen::Vector3d::UnitZ()))), levelEye());
+  AlignmentAngles a = objectAlignment(
+      frontXTopZ(), makePose(p, Eigen::Quaterniond(facing * rot(90 * kDeg, Eigen::Vector3d::UnitZ()))), levelEye());
   EXPECT_NEAR(a.front_angle, 90 * kDeg, 1e-9);
   EXPECT_NEAR(a.top_angle, 0.0, 1e-9);
   EXPECT_FALSE(a.within(AlignmentBounds{}));
   // 90° about the front: lying on its side, the front still at the eye.
-  a = objectAlignment(frontXTopZ(), makePose(p, Eigen::Quaterniond(facing * rot(90 * kDeg, Eigen::Vector3d::UnitX()))), levelEye());
+  a = objectAlignment(frontXTopZ(), makePose(p, Eigen::Quaterniond(facing * rot(90 * kDeg, Eigen::Vector3d::UnitX()))),
+                      levelEye());
   EXPECT_NEAR(a.front_angle, 0.0, 1e-9);
   EXPECT_NEAR(a.top_angle, 90 * kDeg, 1e-9);
   // Turned away: the back faces the eye.
   a = objectAlignment(frontXTopZ(), makePose(p), levelEye());
   EXPECT_NEAR(a.front_angle, 180 * kDeg, 1e-9);
   // Upside down.
-  a = objectAlignment(frontXTopZ(), makePose(p, Eigen::Quaterniond(facing * rot(180 * kDeg, Eigen::Vector3d::UnitX()))), levelEye());
+  a = objectAlignment(frontXTopZ(), makePose(p, Eigen::Quaterniond(facing * rot(180 * kDeg, Eigen::Vector3d::UnitX()))),
+                      levelEye());
   EXPECT_NEAR(a.top_angle, 180 * kDeg, 1e-9);
 }
 
@@ -74,7 +77,7 @@ TEST(Alignment, ThePapersTwoTurnsAreRecoveredExactly) {
   // ±Φ about V_T followed by ±θ about V_F, from the aligned frame, at eye
   // height and on a table below and beside the eye.
   const Pose eye = makePose({0.1, 0.2, 1.2}, Eigen::Quaterniond(rot(0.3, Eigen::Vector3d::UnitZ()) *
-                                                                 rot(20 * kDeg, Eigen::Vector3d::UnitY())));
+                                                                rot(20 * kDeg, Eigen::Vector3d::UnitY())));
   for (const Eigen::Vector3d& p : {Eigen::Vector3d(1.2, 0.5, 1.2), Eigen::Vector3d(0.9, -0.3, 0.75)}) {
     for (double phi : {-70.0, -30.0, 0.0, 15.0, 59.5}) {
       for (double theta : {-45.0, 0.0, 10.0, 59.5, 61.0}) {
@@ -96,8 +99,8 @@ TEST(Alignment, TheObjectsOwnFrontAndTopVectorsAreUsed) {
   o.top = Eigen::Vector3d::UnitX();     // and it stands on its −x face
   // Choose X so that −y_obj points at the eye (−x world) and x_obj up.
   Eigen::Matrix3d R;
-  R.col(0) = Eigen::Vector3d::UnitZ();   // x_obj = up
-  R.col(1) = Eigen::Vector3d::UnitX();   // y_obj = away from the eye, so −y_obj faces it
+  R.col(0) = Eigen::Vector3d::UnitZ();  // x_obj = up
+  R.col(1) = Eigen::Vector3d::UnitX();  // y_obj = away from the eye, so −y_obj faces it
   R.col(2) = R.col(0).cross(R.col(1));
   const AlignmentAngles a = objectAlignment(o, makePose({1.0, 0.0, 1.2}, Eigen::Quaterniond(R)), levelEye());
   EXPECT_NEAR(a.front_angle, 0.0, 1e-9);
@@ -144,7 +147,8 @@ TEST(Alignment, DegenerateInputsThrow) {
   EXPECT_THROW((void)alignmentAngles({1, 0, 1.2}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::Constant(NAN), levelEye()),
                std::invalid_argument);
   // Straight above the eye: H_z itself is the reference.
-  const AlignmentAngles a = alignmentAngles({0, 0, 2.0}, -Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX(), levelEye());
+  const AlignmentAngles a =
+      alignmentAngles({0, 0, 2.0}, -Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX(), levelEye());
   EXPECT_NEAR(a.front_angle, 0.0, 1e-9);
   EXPECT_NEAR(a.top_angle, 90 * kDeg, 1e-9);
 }

@@ -32,7 +32,9 @@ tp::LineDeviation worstDeviation(const tp::KinematicChain& chain, const std::vec
     for (int i = 0; i <= 200; ++i) {
       const tt::Pose X = chain.toolPose(path[k] + (i / 200.0) * (path[k + 1] - path[k]));
       // The fraction along the line, for the orientation reference.
-      const double s = ab.squaredNorm() > 0 ? std::clamp((X.translation() - X_from.translation()).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+      const double s = ab.squaredNorm() > 0
+                           ? std::clamp((X.translation() - X_from.translation()).dot(ab) / ab.squaredNorm(), 0.0, 1.0)
+                           : 0.0;
       const tp::LineDeviation d = tp::lineDeviation(X_from, X_to, s, X);
       worst.position = std::max(worst.position, d.position);
       worst.orientation = std::max(worst.orientation, d.orientation);

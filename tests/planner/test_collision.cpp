@@ -220,7 +220,9 @@ TEST(CollisionAwareIk, ReturnsTheValidSolutionAndSkipsCollidingOnes) {
   EXPECT_EQ(r.solutions, 3);
   EXPECT_EQ(r.rejected, 2);
 
-  tp::IkSolverFn colliding = [&](const tt::Pose&, const Eigen::VectorXd&, int) { return std::vector<Eigen::VectorXd>{bad}; };
+  tp::IkSolverFn colliding = [&](const tt::Pose&, const Eigen::VectorXd&, int) {
+    return std::vector<Eigen::VectorXd>{bad};
+  };
   const auto c = tp::solveCollisionFreeIk(colliding, valid, tt::Pose::Identity(), seed, {3});
   EXPECT_FALSE(c.solved());
   EXPECT_EQ(c.reason, "every IK solution collides");
@@ -239,8 +241,8 @@ TEST(CollisionAwareIk, NumericSolverFindsACollisionFreeGraspNextToTheCube) {
   const tt::Pose X_W_tool = tandem_test::topDownTcp({0.45, 0.08, tandem_test::kTableTopZ + 0.03});
   const tt::Pose X_base_tool = scene.robot.base_pose.inverse() * X_W_tool;
   const Eigen::VectorXd seed = checker.chain().fromJointPositions(tandem_test::pandaReady(), tp::MissingJoint::zero);
-  const auto r = tp::solveCollisionFreeIk(solver, [&](const Eigen::VectorXd& q) { return checker.valid(q); },
-                                          X_base_tool, seed);
+  const auto r = tp::solveCollisionFreeIk(
+      solver, [&](const Eigen::VectorXd& q) { return checker.valid(q); }, X_base_tool, seed);
   ASSERT_TRUE(r.solved()) << r.reason;
   EXPECT_TRUE(checker.valid(*r.q));
   const tt::Pose X = checker.chain().toolPose(*r.q);

@@ -189,8 +189,9 @@ TEST(ConstraintHierarchy, BestOfKReturnsTheBestOfFewerWhenTheLevelHasFewer) {
 tp::Task<Pick> effortLevels() {
   tp::Task<Pick> task = threeLists([](const Pick& p) { return p.place / 4 == 1; });
   task.levels = {"arm", "torso", "whole_body"};
-  task.stages[0] = indices("places_PL", &Pick::place,
-                           [](const Pick&, std::size_t level) { return std::min(10, 4 * static_cast<int>(level + 1)); });
+  task.stages[0] = indices("places_PL", &Pick::place, [](const Pick&, std::size_t level) {
+    return std::min(10, 4 * static_cast<int>(level + 1));
+  });
   return task;
 }
 
@@ -290,8 +291,9 @@ TEST(ConstraintHierarchy, FailureAfterRelaxingEverythingSaysWhatWasRelaxed) {
   const auto r = tp::hierarchySearch(task);
   ASSERT_FALSE(r.found());
   EXPECT_EQ(r.report.relaxed, (std::vector<std::string>{"visibility", "upright"}));
-  EXPECT_EQ(r.report.failure,
-            "every placement has no path (8 of 8); every placement has no path (8 of 8) (relaxed: visibility, upright)");
+  EXPECT_EQ(
+      r.report.failure,
+      "every placement has no path (8 of 8); every placement has no path (8 of 8) (relaxed: visibility, upright)");
 }
 
 // A seeded random instance: level-dependent place counts, parent-dependent
@@ -334,7 +336,7 @@ struct RandomInstance {
       return "is off the support";
     }));
     t.stages.push_back(generator("orientations_PO", &Pick::orient,
-                                  [this](const Pick& p, std::size_t) { return orient_count[p.place]; }));
+                                 [this](const Pick& p, std::size_t) { return orient_count[p.place]; }));
     t.stages.push_back(filter(
         "upright",
         [this](const Pick& p, std::size_t) -> tp::Rejection {
@@ -368,7 +370,7 @@ struct RandomInstance {
   std::size_t index(const Pick& p) const { return std::size_t((p.place * orients + p.orient) * grasps + p.grasp); }
 
   static tp::Stage<Pick> generator(std::string name, int Pick::*field,
-                                    std::function<int(const Pick&, std::size_t)> count) {
+                                   std::function<int(const Pick&, std::size_t)> count) {
     return indices(std::move(name), field, std::move(count));
   }
 

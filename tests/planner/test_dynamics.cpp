@@ -30,9 +30,7 @@ const RobotDescription& load(const std::string& path) {
 const RobotDescription& panda() {
   return load(std::string(TANDEM_SOURCE_DIR) + "/scenarios/assets/robots/panda/panda.urdf");
 }
-const RobotDescription& twoLink() {
-  return load(std::string(TANDEM_TEST_DATA_DIR) + "/urdf/two_link_payload.urdf");
-}
+const RobotDescription& twoLink() { return load(std::string(TANDEM_TEST_DATA_DIR) + "/urdf/two_link_payload.urdf"); }
 
 constexpr double kG = 9.81;
 
@@ -71,9 +69,11 @@ TEST(GravityTorques, EqualTheGradientOfThePotentialEnergyOnThePanda) {
   for (int k = 0; k < 10; ++k) {
     const Eigen::VectorXd q = randomConfiguration(model.chain(), rng);
     const Eigen::VectorXd tau = gravityTorques(model, data, q);
-    const Eigen::VectorXd dV = centralDifference(
-        [&](const Eigen::VectorXd& x) { return Eigen::VectorXd::Constant(1, potentialEnergy(panda(), model, x)); },
-        q, 1e-5).transpose();
+    const Eigen::VectorXd dV =
+        centralDifference(
+            [&](const Eigen::VectorXd& x) { return Eigen::VectorXd::Constant(1, potentialEnergy(panda(), model, x)); },
+            q, 1e-5)
+            .transpose();
     EXPECT_LT((tau - dV).cwiseAbs().maxCoeff(), 1e-6) << "tau " << tau.transpose() << "\ndV " << dV.transpose();
     // Joint 1 turns about the vertical: gravity never loads it.
     EXPECT_NEAR(tau(0), 0.0, 1e-12);
@@ -102,8 +102,7 @@ TEST(PayloadTorques, AreTheGradientOfThePayloadPotential) {
   const Payload payload{1.5, Eigen::Vector3d::Zero()};
   const Eigen::VectorXd tau = payloadTorques(model, data, q, payload);
   const auto V = [&](const Eigen::VectorXd& x) {
-    return Eigen::VectorXd::Constant(
-        1, potentialEnergy(panda(), model, x, 1.5) - potentialEnergy(panda(), model, x));
+    return Eigen::VectorXd::Constant(1, potentialEnergy(panda(), model, x, 1.5) - potentialEnergy(panda(), model, x));
   };
   EXPECT_LT((tau - centralDifference(V, q, 1e-5).transpose()).cwiseAbs().maxCoeff(), 1e-6);
   // An offset COM: the same as a tool frame moved to that COM.
@@ -240,13 +239,13 @@ TEST(SingleJointTorqueCost, IsTheJointTorqueMagnitudeWithAMatchingGradient) {
 /// revolute (about a slanted axis) -> prismatic (along x) -> a revolute that
 /// mimics the first (×0.5 + 0.1 rad) -> revolute about y. Every link has mass.
 RobotDescription prismaticMimicArm() {
-  using tandem_test::addJoint;
   using tandem::twin::JointType;
+  using tandem_test::addJoint;
   RobotDescription robot = tandem_test::startRobot("prismatic_mimic", "base");
   addJoint(robot, "r1", JointType::revolute, "base", "l1", tandem_test::xyzRpy(0, 0, 0.2, 0.3, 0, 0),
            Eigen::Vector3d(0.2, 1.0, 0.1).normalized(), -2.0, 2.0);
-  addJoint(robot, "p", JointType::prismatic, "l1", "l2", tandem_test::xyzRpy(0.3, 0, 0), Eigen::Vector3d::UnitX(),
-           -0.2, 0.4);
+  addJoint(robot, "p", JointType::prismatic, "l1", "l2", tandem_test::xyzRpy(0.3, 0, 0), Eigen::Vector3d::UnitX(), -0.2,
+           0.4);
   auto& m = addJoint(robot, "r_mimic", JointType::revolute, "l2", "l3", tandem_test::xyzRpy(0.1, 0.05, 0, 0, 0.4, 0),
                      Eigen::Vector3d::UnitZ(), -3.0, 3.0);
   m.mimic = tandem::twin::Mimic{"r1", 0.5, 0.1};
@@ -273,9 +272,11 @@ TEST(GravityTorques, HandlePrismaticAndMimicJointsOnTheChain) {
   for (int k = 0; k < 5; ++k) {
     const Eigen::VectorXd q = randomConfiguration(model.chain(), rng);
     const Eigen::VectorXd tau = gravityTorques(model, data, q);
-    const Eigen::VectorXd dV = centralDifference(
-        [&](const Eigen::VectorXd& x) { return Eigen::VectorXd::Constant(1, potentialEnergy(robot, model, x)); },
-        q, 1e-5).transpose();
+    const Eigen::VectorXd dV =
+        centralDifference(
+            [&](const Eigen::VectorXd& x) { return Eigen::VectorXd::Constant(1, potentialEnergy(robot, model, x)); }, q,
+            1e-5)
+            .transpose();
     EXPECT_LT((tau - dV).cwiseAbs().maxCoeff(), 1e-7) << tau.transpose() << " vs " << dV.transpose();
     const Eigen::MatrixXd H = gravityTorqueDerivative(model, data, q);
     const Eigen::MatrixXd D =

@@ -90,8 +90,8 @@ TEST_F(GiveTest, TheChosenGraspLeavesRoomForAHandGraspFromThePersonsSide) {
   const tp::Plan& p = *on_->plan;
   const Eigen::Vector3d com = p.X_W_place * bottle().com;
   const tt::HumanFrames f = tt::humanFrames(*scenario_->scene.findHuman("alice"));
-  const Eigen::Vector3d shoulder = (f.shoulders[0] - com).norm() < (f.shoulders[1] - com).norm() ? f.shoulders[0]
-                                                                                                  : f.shoulders[1];
+  const Eigen::Vector3d shoulder =
+      (f.shoulders[0] - com).norm() < (f.shoulders[1] - com).norm() ? f.shoulders[0] : f.shoulders[1];
   std::size_t compatible = 0;
   double clearance = 0.0;
   for (const tp::SimultaneousPair& pair : k.simultaneous) {

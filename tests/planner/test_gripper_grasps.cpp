@@ -14,9 +14,9 @@ namespace {
 using tandem::planner::boxTriangleOverlap;
 using tandem::planner::computeGripperGrasps;
 using tandem::planner::GraspOptions;
+using tandem::planner::gripperBoxes;
 using tandem::planner::GripperGeometry;
 using tandem::planner::GripperGrasp;
-using tandem::planner::gripperBoxes;
 using tandem::planner::OrientedBox;
 using tandem::twin::TriangleMesh;
 
@@ -42,8 +42,8 @@ void expectNoPenetrationByPoints(const TriangleMesh& mesh, const OrientedBox& bo
   for (int i = 0; i <= kSteps; ++i) {
     for (int j = 0; j <= kSteps; ++j) {
       for (int k = 0; k <= kSteps; ++k) {
-        const Eigen::Vector3d local = (Eigen::Vector3d(i, j, k) * (2.0 / kSteps) - Eigen::Vector3d::Ones())
-                                          .cwiseProduct(box.half_size);
+        const Eigen::Vector3d local =
+            (Eigen::Vector3d(i, j, k) * (2.0 / kSteps) - Eigen::Vector3d::Ones()).cwiseProduct(box.half_size);
         ASSERT_FALSE(inside_object(box.X_object_box * local));
       }
     }
@@ -167,9 +167,8 @@ TEST(GripperGrasps, MaxGraspsAndDeduplicationBoundTheResult) {
     for (std::size_t j = i + 1; j < grasps.size(); ++j) {
       const bool same_place = (grasps[i].X_object_tool.translation() - grasps[j].X_object_tool.translation()).norm() <
                               options.dedup_distance;
-      const bool same_approach =
-          grasps[i].X_object_tool.linear().col(2).dot(grasps[j].X_object_tool.linear().col(2)) >
-          std::cos(options.dedup_angle);
+      const bool same_approach = grasps[i].X_object_tool.linear().col(2).dot(grasps[j].X_object_tool.linear().col(2)) >
+                                 std::cos(options.dedup_angle);
       EXPECT_FALSE(same_place && same_approach);
     }
   }
@@ -210,7 +209,7 @@ TEST(BoxTriangleOverlap, SeparatingAxesAndTouching) {
   // Rotated and moved boxes.
   box.X_object_box = tandem::twin::Pose(Eigen::AngleAxisd(std::numbers::pi / 4, Eigen::Vector3d::UnitZ()));
   box.X_object_box.translation() = Eigen::Vector3d(1.0, 0.0, 0.0);
-  EXPECT_TRUE(boxTriangleOverlap(box, {1.13, -0.5, -0.5}, {1.13, 0.5, -0.5}, {1.13, 0.0, 0.5}));   // within 0.1·√2
+  EXPECT_TRUE(boxTriangleOverlap(box, {1.13, -0.5, -0.5}, {1.13, 0.5, -0.5}, {1.13, 0.0, 0.5}));  // within 0.1·√2
   EXPECT_FALSE(boxTriangleOverlap(box, {1.15, -0.5, -0.5}, {1.15, 0.5, -0.5}, {1.15, 0.0, 0.5}));
 }
 
@@ -223,13 +222,11 @@ TEST(GripperBoxes, FingersFlankTheTcpAndThePalmSitsBehind) {
   EXPECT_NEAR(boxes[2].X_object_box.translation().y() + boxes[2].half_size.y(), -0.03, 1e-12);
   EXPECT_NEAR(boxes[1].X_object_box.translation().z() + boxes[1].half_size.z(), g.tcp_to_tip, 1e-12);
   // Palm front where the fingers start.
-  EXPECT_NEAR(boxes[0].X_object_box.translation().z() + boxes[0].half_size.z(), g.tcp_to_tip - g.finger_length,
-              1e-12);
+  EXPECT_NEAR(boxes[0].X_object_box.translation().z() + boxes[0].half_size.z(), g.tcp_to_tip - g.finger_length, 1e-12);
 }
 
 TEST(GripperGrasps, BottleAssetRanksTheCentreGraspHighestAndAllAreFreeAndInStroke) {
-  const auto bottle =
-      tandem::twin::loadMesh(std::string(TANDEM_SOURCE_DIR) + "/scenarios/assets/objects/bottle.obj");
+  const auto bottle = tandem::twin::loadMesh(std::string(TANDEM_SOURCE_DIR) + "/scenarios/assets/objects/bottle.obj");
   const Eigen::Vector3d com = tandem::twin::volumeProperties(bottle).centroid;
   const GripperGeometry gripper;
   const GraspOptions options;

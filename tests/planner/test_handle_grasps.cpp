@@ -3,8 +3,8 @@
 // handle is the tube on the −x side (scripts/make_assets.py), its front +x.
 #include <tandem/planner/object_knowledge.hpp>
 #include <tandem/planner/pregrasp_setup.hpp>
-#include <tandem/twin/loaders.hpp>
 #include <tandem/planner/robot_model.hpp>
+#include <tandem/twin/loaders.hpp>
 
 #include <gtest/gtest.h>
 
@@ -166,10 +166,10 @@ TEST(ScenePivotSetup, TheKettleSearchNeverIncreasesTheCostAndHoldsTheHandle) {
   const auto& robot = scenario.scene.robot;
   const RobotModel model(*robot.description, robot.arm_base_link, robot.arm_tip_link, robot.tool_offset);
   const PandaIk ik(model);
-  const auto s = makeScenePivotSetup(scenario.scene, *scenario.scene.findObject("kettle"), kettleGrasps(),
-                                     GripperGeometry{});
-  for (const PostureCost cost : {PostureCost{PostureCostKind::payload_margin, -1},
-                                 PostureCost{PostureCostKind::joint_torque, 5}}) {
+  const auto s =
+      makeScenePivotSetup(scenario.scene, *scenario.scene.findObject("kettle"), kettleGrasps(), GripperGeometry{});
+  for (const PostureCost cost :
+       {PostureCost{PostureCostKind::payload_margin, -1}, PostureCost{PostureCostKind::joint_torque, 5}}) {
     SCOPED_TRACE(toString(cost.kind));
     PregraspOptions o;
     o.cost = cost;
@@ -182,9 +182,7 @@ TEST(ScenePivotSetup, TheKettleSearchNeverIncreasesTheCostAndHoldsTheHandle) {
     EXPECT_GE(r.steps.size(), 1u);
     for (std::size_t i = 0; i < visited.size(); ++i) {
       const GraspingPosture& p = visited[i];
-      if (i > 0) {
-        EXPECT_LE(p.cost, visited[i - 1].cost) << "posture " << i;
-      }
+      if (i > 0) { EXPECT_LE(p.cost, visited[i - 1].cost) << "posture " << i; }
       const tandem::twin::Pose target = graspTarget(s.setup, p.object_angle, p.grasp_index, s.gravity_base);
       const tandem::twin::Pose X = model.chain().toolPose(p.q);
       EXPECT_LT((X.translation() - target.translation()).norm(), 1e-6) << "posture " << i;

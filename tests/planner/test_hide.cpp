@@ -14,7 +14,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 namespace tp = tandem::planner;
 namespace tt = tandem::twin;
 
@@ -75,9 +74,9 @@ class HideTest : public ::testing::Test {
   std::unique_ptr<tp::Planner> planner_;
 };
 
-const std::vector<std::string> kStages{"orientations_PO", "upright",       "places_PL", "unseen_PL",
-                                       "placement_poses", "visibility_render", "grasps_GL", "ik_pick",
-                                       "ik_place",        "path_approach", "path_return"};
+const std::vector<std::string> kStages{"orientations_PO", "upright",           "places_PL",  "unseen_PL",
+                                       "placement_poses", "visibility_render", "grasps_GL",  "ik_pick",
+                                       "ik_place",        "path_approach",     "path_return"};
 
 }  // namespace
 

@@ -48,9 +48,8 @@ void expectSamePlan(const tp::PlanResult& h, const tp::PlanResult& f) {
   ASSERT_TRUE(f.ok()) << f.reason;
   ASSERT_TRUE(h.plan->grasp_index.has_value() && f.plan->grasp_index.has_value());
   EXPECT_EQ(*h.plan->grasp_index, *f.plan->grasp_index);
-  EXPECT_TRUE(h.plan->X_W_place.isApprox(f.plan->X_W_place, 1e-9))
-      << h.plan->X_W_place.matrix() << "\nvs\n"
-      << f.plan->X_W_place.matrix();
+  EXPECT_TRUE(h.plan->X_W_place.isApprox(f.plan->X_W_place, 1e-9)) << h.plan->X_W_place.matrix() << "\nvs\n"
+                                                                   << f.plan->X_W_place.matrix();
   EXPECT_EQ(h.plan->support, f.plan->support);
   EXPECT_EQ(h.plan->effort, f.plan->effort);
   EXPECT_EQ(h.plan->q_place, f.plan->q_place);

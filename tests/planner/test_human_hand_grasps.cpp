@@ -14,9 +14,9 @@ namespace {
 
 using tandem::planner::boxTriangleOverlap;
 using tandem::planner::computeHumanHandGrasps;
+using tandem::planner::handBoxes;
 using tandem::planner::HandGrasp;
 using tandem::planner::HandGraspOptions;
-using tandem::planner::handBoxes;
 using tandem::planner::HumanHandGeometry;
 using tandem::planner::OrientedBox;
 using tandem::twin::TriangleMesh;

@@ -73,7 +73,7 @@ TEST(TimeParametrize, RespectsScaledVelocityLimits) {
   const auto traj = tp::timeParametrize(waypoints, {"a", "b"}, vmax, 0.5, 0.05);
   ASSERT_EQ(traj.time_from_start.size(), 3u);
   EXPECT_DOUBLE_EQ(traj.time_from_start[0], 0.0);
-  EXPECT_NEAR(traj.time_from_start[1], 1.0, 1e-12);  // joint a: 1 rad at 0.5 × 2 rad/s
+  EXPECT_NEAR(traj.time_from_start[1], 1.0, 1e-12);        // joint a: 1 rad at 0.5 × 2 rad/s
   EXPECT_NEAR(traj.time_from_start[2], 1.0 + 4.0, 1e-12);  // joint b: 2 rad at 0.5 × 1 rad/s
   EXPECT_EQ(traj.joint_names, (std::vector<std::string>{"a", "b"}));
 }

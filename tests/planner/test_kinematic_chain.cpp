@@ -25,7 +25,7 @@ Eigen::Matrix4d craigDh(double a, double alpha, double d, double theta) {
   const double ct = std::cos(theta), st = std::sin(theta);
   const double ca = std::cos(alpha), sa = std::sin(alpha);
   Eigen::Matrix4d T;
-  T << ct, -st, 0, a,              //
+  T << ct, -st, 0, a,                  //
       st * ca, ct * ca, -sa, -sa * d,  //
       st * sa, ct * sa, ca, ca * d,    //
       0, 0, 0, 1;
@@ -41,8 +41,8 @@ Eigen::Matrix4d pandaFlangeByDh(const Eigen::VectorXd& q) {
 
 /// Naive reference FK: walks the joints by name and composes origin·motion
 /// for every joint, with no folding, for comparison against the chain.
-Pose naiveFk(const tandem::twin::RobotDescription& robot, const std::string& base,
-             const std::string& tip, const std::unordered_map<std::string, double>& values) {
+Pose naiveFk(const tandem::twin::RobotDescription& robot, const std::string& base, const std::string& tip,
+             const std::unordered_map<std::string, double>& values) {
   Pose X = Pose::Identity();
   std::string link = tip;
   while (link != base) {
@@ -86,8 +86,7 @@ TEST(KinematicChainTest, PandaFlangePoseMatchesDhProducts) {
   const auto robot = tandem_test::pandaDescription();
   const KinematicChain chain(robot, "panda_link0", "panda_link8");
   std::mt19937_64 rng(7);
-  expectPoseNear(chain.toolPose(Eigen::VectorXd::Zero(7)), pandaFlangeByDh(Eigen::VectorXd::Zero(7)),
-                 1e-9);
+  expectPoseNear(chain.toolPose(Eigen::VectorXd::Zero(7)), pandaFlangeByDh(Eigen::VectorXd::Zero(7)), 1e-9);
   for (int k = 0; k < 100; ++k) {
     const Eigen::VectorXd q = randomConfiguration(chain, rng);
     expectPoseNear(chain.toolPose(q), pandaFlangeByDh(q), 1e-9);
@@ -182,8 +181,7 @@ TEST(KinematicChainTest, SubChainStartsAtAnIntermediateLink) {
 
 /// Central differences of the tool pose: linear velocity from the position,
 /// angular velocity from log(R(q+h)·R(q−h)ᵀ) / 2h, both in the base frame.
-tandem::planner::Jacobian finiteDifferenceJacobian(const KinematicChain& chain,
-                                                   const Eigen::VectorXd& q, double h) {
+tandem::planner::Jacobian finiteDifferenceJacobian(const KinematicChain& chain, const Eigen::VectorXd& q, double h) {
   tandem::planner::Jacobian J(6, chain.dof());
   for (int i = 0; i < chain.dof(); ++i) {
     Eigen::VectorXd qp = q, qm = q;
@@ -202,8 +200,7 @@ TEST(KinematicChainTest, JacobianMatchesFiniteDifferences) {
   const auto slider = tandem_test::prismaticChainDescription();
   const KinematicChain chains[] = {
       KinematicChain(panda, "panda_link0", "panda_hand_tcp", tandem_test::xyzRpy(0.02, 0, 0.03)),
-      KinematicChain(slider, "base", "tip"),
-      KinematicChain(tandem_test::planarTwoLinkDescription(), "base", "tool")};
+      KinematicChain(slider, "base", "tip"), KinematicChain(tandem_test::planarTwoLinkDescription(), "base", "tool")};
   std::mt19937_64 rng(13);
   for (const KinematicChain& chain : chains) {
     for (int k = 0; k < 30; ++k) {
@@ -230,13 +227,12 @@ TEST(KinematicChainTest, ToolPoseAndJacobianAgreeWithSeparateCalls) {
 
 TEST(KinematicChainTest, MimicJointFollowsLeaderOnChainAndFreezesOffChain) {
   auto robot = tandem_test::startRobot("mimic", "base");
-  tandem_test::addJoint(robot, "a", tandem::twin::JointType::revolute, "base", "l1",
-                        Pose::Identity(), Eigen::Vector3d::UnitZ(), -3, 3);
+  tandem_test::addJoint(robot, "a", tandem::twin::JointType::revolute, "base", "l1", Pose::Identity(),
+                        Eigen::Vector3d::UnitZ(), -3, 3);
   auto& b = tandem_test::addJoint(robot, "b", tandem::twin::JointType::revolute, "l1", "l2",
                                   tandem_test::xyzRpy(1, 0, 0), Eigen::Vector3d::UnitZ(), -3, 3);
   b.mimic = tandem::twin::Mimic{"a", 2.0, 0.1};
-  tandem_test::addJoint(robot, "tool", tandem::twin::JointType::fixed, "l2", "tip",
-                        tandem_test::xyzRpy(0.5, 0, 0));
+  tandem_test::addJoint(robot, "tool", tandem::twin::JointType::fixed, "l2", "tip", tandem_test::xyzRpy(0.5, 0, 0));
   const KinematicChain chain(robot, "base", "tip");
   ASSERT_EQ(chain.dof(), 1);
   const Eigen::VectorXd q = Eigen::VectorXd::Constant(1, 0.4);
@@ -292,8 +288,7 @@ TEST(KinematicChainTest, WithinLimitsChecksEveryJointWithTolerance) {
   EXPECT_TRUE(chain.withinLimits(chain.clampToLimits(Eigen::VectorXd::Constant(7, 10.0)), 0.0));
 }
 
-void expectInvalidArgumentMentioning(const std::function<void()>& f,
-                                     const std::vector<std::string>& words) {
+void expectInvalidArgumentMentioning(const std::function<void()>& f, const std::vector<std::string>& words) {
   try {
     f();
     FAIL() << "expected std::invalid_argument";
@@ -307,16 +302,13 @@ void expectInvalidArgumentMentioning(const std::function<void()>& f,
 TEST(KinematicChainTest, InvalidBaseOrTipThrowsNamingTheLinks) {
   const auto robot = tandem_test::pandaDescription();
   // Reversed: the tip is an ancestor of the base, not the other way round.
-  expectInvalidArgumentMentioning(
-      [&] { KinematicChain(robot, "panda_link8", "panda_link0"); }, {"panda_link8", "panda_link0"});
+  expectInvalidArgumentMentioning([&] { KinematicChain(robot, "panda_link8", "panda_link0"); },
+                                  {"panda_link8", "panda_link0"});
   // Sibling branches: no path from one finger to the other.
-  expectInvalidArgumentMentioning(
-      [&] { KinematicChain(robot, "panda_leftfinger", "panda_rightfinger"); },
-      {"panda_leftfinger", "panda_rightfinger"});
-  expectInvalidArgumentMentioning([&] { KinematicChain(robot, "panda_link0", "no_such_link"); },
-                                  {"no_such_link"});
-  expectInvalidArgumentMentioning([&] { KinematicChain(robot, "nowhere", "panda_link8"); },
-                                  {"nowhere"});
+  expectInvalidArgumentMentioning([&] { KinematicChain(robot, "panda_leftfinger", "panda_rightfinger"); },
+                                  {"panda_leftfinger", "panda_rightfinger"});
+  expectInvalidArgumentMentioning([&] { KinematicChain(robot, "panda_link0", "no_such_link"); }, {"no_such_link"});
+  expectInvalidArgumentMentioning([&] { KinematicChain(robot, "nowhere", "panda_link8"); }, {"nowhere"});
 }
 
 TEST(KinematicChainTest, WrongSizedQThrows) {

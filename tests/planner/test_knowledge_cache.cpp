@@ -43,7 +43,8 @@ void expectIdentical(const ObjectKnowledge& a, const ObjectKnowledge& b) {
     EXPECT_TRUE((p.contact_normal.array() == q.contact_normal.array()).all()) << "placement " << i;
     EXPECT_TRUE(samePose(p.X_plane_object, q.X_plane_object)) << "placement " << i;
     ASSERT_EQ(p.footprint.size(), q.footprint.size());
-    for (std::size_t j = 0; j < p.footprint.size(); ++j) EXPECT_TRUE((p.footprint[j].array() == q.footprint[j].array()).all());
+    for (std::size_t j = 0; j < p.footprint.size(); ++j)
+      EXPECT_TRUE((p.footprint[j].array() == q.footprint[j].array()).all());
     EXPECT_EQ(p.stability, q.stability);
     EXPECT_EQ(p.facet, q.facet);
     EXPECT_EQ(p.com_height, q.com_height);

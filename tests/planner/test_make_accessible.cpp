@@ -93,9 +93,7 @@ TEST_F(MakeAccessibleTest, ReportsEveryStageInHierarchyOrder) {
                                              "settle", "path_approach", "path_return"}));
   const std::set<std::string> generators{"support_grid", "orientations_PO", "grasps_GL"};
   for (const auto& s : r.stages) {
-    if (!generators.count(s.name)) {
-      EXPECT_LE(s.out, s.in) << s.name;
-    }
+    if (!generators.count(s.name)) { EXPECT_LE(s.out, s.in) << s.name; }
     EXPECT_GT(s.in, 0u) << s.name;  // the answer passed every stage
   }
   // The answering level is the plan's effort; the expensive checks are counted.
@@ -253,15 +251,12 @@ TEST_F(MakeAccessibleTest, MaxTripletsCapsThePosesTriedPerLevel) {
   const tp::PlanResult cut = planner_->plan(req, *world_);
   const std::string beyond = "is beyond max_triplets (" + std::to_string(n - 1) + " poses kept at this effort)";
   EXPECT_GT(poses(cut).rejections.count(beyond), 0u);
-  if (cut.ok()) {
-    EXPECT_FALSE(cut.plan->X_W_place.isApprox(all.plan->X_W_place, 1e-9));
-  }
+  if (cut.ok()) { EXPECT_FALSE(cut.plan->X_W_place.isApprox(all.plan->X_W_place, 1e-9)); }
   // With none allowed on to the motion checks, nothing is planned at any level.
   req.make_accessible.max_triplets = 0;
   const tp::PlanResult none = planner_->plan(req, *world_);
   ASSERT_FALSE(none.ok());
-  EXPECT_NE(none.reason.find("is beyond max_triplets (0 poses kept at this effort)"), std::string::npos)
-      << none.reason;
+  EXPECT_NE(none.reason.find("is beyond max_triplets (0 poses kept at this effort)"), std::string::npos) << none.reason;
   EXPECT_EQ(none.expensive_checks, 0u);
 }
 

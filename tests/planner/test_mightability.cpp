@@ -199,9 +199,7 @@ TEST_F(DemoMapTest, EffortSetsAreNestedAndMatchRayCastsCellByCell) {
   EXPECT_EQ(reach_count[0], 0u);
   for (std::size_t L = 1; L < tp::kEffortLevelCount; ++L) {
     EXPECT_GT(see_count[L], see_count[L - 1]) << L;
-    if (L > 1) {
-      EXPECT_GT(reach_count[L], reach_count[L - 1]) << L;
-    }
+    if (L > 1) { EXPECT_GT(reach_count[L], reach_count[L - 1]) << L; }
   }
   // Some cells are never seen (inside the table) and the prefilter did most work.
   EXPECT_LT(see_count[4], g.cellCount());
@@ -310,7 +308,8 @@ TEST_F(DemoMapTest, ARobotThatDoesNotOccludeMovesWithoutARebuild) {
   q.at("panda_joint1") -= 0.5;
   world_->setJointPositions(q);
   EXPECT_TRUE(occluded.update(*world_).full_rebuild);
-  EXPECT_EQ(occluded.cells(tp::Ability::see), tp::MightabilityMap::forHuman(*world_, "alice", {}, o).cells(tp::Ability::see));
+  EXPECT_EQ(occluded.cells(tp::Ability::see),
+            tp::MightabilityMap::forHuman(*world_, "alice", {}, o).cells(tp::Ability::see));
 }
 
 TEST_F(DemoMapTest, RobotReachComesFromItsWorkspace) {

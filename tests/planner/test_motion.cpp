@@ -105,7 +105,8 @@ TEST(MotionPlanner, PandaPathsAreCollisionFreeUnderDenseRevalidation) {
     const Eigen::VectorXd a = tandem_test::randomValidConfiguration(*planning, rng);
     const Eigen::VectorXd b = tandem_test::randomValidConfiguration(*planning, rng);
     o.seed = static_cast<std::uint64_t>(k);
-    const auto r = tp::planMotion(plan_valid, reference.chain().lowerLimits(), reference.chain().upperLimits(), a, b, o);
+    const auto r =
+        tp::planMotion(plan_valid, reference.chain().lowerLimits(), reference.chain().upperLimits(), a, b, o);
     if (!r.solved()) continue;
     ++solved;
     if (r.path.size() > 2) ++detours;

@@ -29,17 +29,15 @@ IkOptions deterministicOptions(std::uint64_t seed = 1) {
   return o;
 }
 
-double positionError(const Pose& a, const Pose& b) {
-  return (a.translation() - b.translation()).norm();
-}
+double positionError(const Pose& a, const Pose& b) { return (a.translation() - b.translation()).norm(); }
 double orientationError(const Pose& a, const Pose& b) {
   return Eigen::AngleAxisd(Eigen::Matrix3d(a.linear() * b.linear().transpose())).angle();
 }
 
 /// The Panda's "ready" pose, a typical seed.
 Eigen::VectorXd pandaReady() {
-  return (Eigen::VectorXd(7) << 0.0, -std::numbers::pi / 4, 0.0, -3 * std::numbers::pi / 4, 0.0,
-          std::numbers::pi / 2, std::numbers::pi / 4)
+  return (Eigen::VectorXd(7) << 0.0, -std::numbers::pi / 4, 0.0, -3 * std::numbers::pi / 4, 0.0, std::numbers::pi / 2,
+          std::numbers::pi / 4)
       .finished();
 }
 
@@ -191,8 +189,7 @@ TEST(NumericIkTest, MisuseThrows) {
   const KinematicChain chain(robot, "panda_link0", "panda_link8");
   const Pose target = chain.toolPose(pandaReady());
   EXPECT_THROW((void)solveIk(chain, target, Eigen::VectorXd::Zero(3)), std::invalid_argument);
-  EXPECT_THROW((void)solveIk(chain, target, pandaReady(), IkOptions{.position_tolerance = -1}),
-               std::invalid_argument);
+  EXPECT_THROW((void)solveIk(chain, target, pandaReady(), IkOptions{.position_tolerance = -1}), std::invalid_argument);
   EXPECT_THROW((void)solveIkNearest(chain, target, Eigen::VectorXd()), std::invalid_argument);
   EXPECT_THROW((void)solveIkNearest(chain, target, pandaReady(), {}, 0), std::invalid_argument);
 }

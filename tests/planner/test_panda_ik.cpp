@@ -138,8 +138,8 @@ TEST(PandaAnalyticIk, EverySolutionReachesTheTargetWithinLimits) {
 TEST(PandaAnalyticIk, Q7OutsideItsLimitsHasNoSolution) {
   const RobotModel model(panda(), "panda_link0", "panda_link8");
   const PandaIk ik(model);
-  const Pose target = model.chain().toolPose(
-      (Eigen::VectorXd(7) << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785).finished());
+  const Pose target =
+      model.chain().toolPose((Eigen::VectorXd(7) << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785).finished());
   EXPECT_TRUE(ik.solve(target, 3.0).empty());
   EXPECT_FALSE(ik.solve(target, 0.785).empty());
   // Out of reach: 2 m away.
@@ -202,8 +202,7 @@ TEST(PandaAnalyticIk, AgreesWithTheNumericSolver) {
 TEST(PandaIkSweep, CoversTheRedundancyRangeAndFindsTheNearest) {
   const RobotModel model(panda(), "panda_link0", "panda_link8");
   const PandaIk ik(model);
-  const Eigen::VectorXd q_true =
-      (Eigen::VectorXd(7) << 0.3, -0.5, 0.2, -2.0, 0.4, 1.8, 0.6).finished();
+  const Eigen::VectorXd q_true = (Eigen::VectorXd(7) << 0.3, -0.5, 0.2, -2.0, 0.4, 1.8, 0.6).finished();
   const Pose target = model.chain().toolPose(q_true);
   SweepOptions sweep;
   sweep.step = 0.1;

@@ -43,9 +43,11 @@ TEST(PivotPath, EveryIkPointHoldsTheHandleGraspAndThePivotStaysFixed) {
   for (std::size_t i = 0; i < path.track.waypoints.size(); ++i) {
     const Eigen::VectorXd& q = path.track.waypoints[i];
     const twin::Pose X_tool = chain.toolPose(q);
-    const twin::Pose X_handle = rotatedAboutPivot(k.X_base_object0, k.pivot_base, path.angles[i]) * found->grasp.X_object_tool;
+    const twin::Pose X_handle =
+        rotatedAboutPivot(k.X_base_object0, k.pivot_base, path.angles[i]) * found->grasp.X_object_tool;
     worst_position = std::max(worst_position, (X_tool.translation() - X_handle.translation()).norm());
-    worst_orientation = std::max(worst_orientation, Eigen::AngleAxisd(X_handle.linear().transpose() * X_tool.linear()).angle());
+    worst_orientation =
+        std::max(worst_orientation, Eigen::AngleAxisd(X_handle.linear().transpose() * X_tool.linear()).angle());
     // The object the grasp implies: its pivot stays put and it stays upright.
     const twin::Pose X_object = X_tool * found->grasp.X_object_tool.inverse();
     worst_pivot = std::max(worst_pivot, (X_object * pivot_in_object - k.pivot_base).norm());
@@ -97,9 +99,9 @@ TEST(PivotPath, OutOfReachAngleFailsWithItsReason) {
   ASSERT_FALSE(handles.empty());
   Eigen::VectorXd seed = Eigen::VectorXd::Zero(7);
   seed[3] = -1.5;
-  const PivotPath path = planPivotPath(k.ik, far, k.pivot_base + Eigen::Vector3d(1.5, 0.0, 0.0),
-                                       handles.front().X_object_tool, 0.0, 0.5, 0.0, 0.0, seed,
-                                       [](const Eigen::VectorXd&) { return true; });
+  const PivotPath path =
+      planPivotPath(k.ik, far, k.pivot_base + Eigen::Vector3d(1.5, 0.0, 0.0), handles.front().X_object_tool, 0.0, 0.5,
+                    0.0, 0.0, seed, [](const Eigen::VectorXd&) { return true; });
   EXPECT_EQ(path.track.status, PoseTrackStatus::no_ik);
   EXPECT_TRUE(path.track.waypoints.empty());
   EXPECT_NE(path.track.reason.find("no IK at pose 1 of"), std::string::npos) << path.track.reason;
@@ -114,10 +116,9 @@ TEST(PivotPath, CollidingPivotStopsAtTheFirstInvalidChord) {
   // A validity that forbids joint 1 beyond the halfway configuration.
   const double mid = 0.5 * (q0[0] + found->path.track.waypoints.back()[0]);
   const bool increasing = found->path.track.waypoints.back()[0] > q0[0];
-  const PivotPath path = planPivotPath(k.ik, k.X_base_object0, k.pivot_base, found->grasp.X_object_tool, 0.0,
-                                       -30.0 * kDeg, q0[6], q0[6], q0, [&](const Eigen::VectorXd& q) {
-                                         return increasing ? q[0] <= mid : q[0] >= mid;
-                                       });
+  const PivotPath path =
+      planPivotPath(k.ik, k.X_base_object0, k.pivot_base, found->grasp.X_object_tool, 0.0, -30.0 * kDeg, q0[6], q0[6],
+                    q0, [&](const Eigen::VectorXd& q) { return increasing ? q[0] <= mid : q[0] >= mid; });
   EXPECT_EQ(path.track.status, PoseTrackStatus::collision);
   EXPECT_GT(path.track.waypoints.size(), 1u);
   EXPECT_LT(path.track.waypoints.size(), found->path.track.waypoints.size());
@@ -126,11 +127,11 @@ TEST(PivotPath, CollidingPivotStopsAtTheFirstInvalidChord) {
 
 TEST(TrackStraightLine, RejectsANonPositiveStep) {
   tandem_test::KettlePivot k;
-  EXPECT_THROW((void)trackStraightLine(k.ik, twin::Pose::Identity(), twin::Pose::Identity(),
-                                       Eigen::VectorXd::Zero(7), [](const Eigen::VectorXd&) { return true; }, 0.0),
+  EXPECT_THROW((void)trackStraightLine(
+                   k.ik, twin::Pose::Identity(), twin::Pose::Identity(), Eigen::VectorXd::Zero(7),
+                   [](const Eigen::VectorXd&) { return true; }, 0.0),
                std::invalid_argument);
 }
-
 
 // A turning grasp from straight above, on the pivot axis (Chang & Pollard
 // §III-B-1): turning the object turns only the wrist. Every IK point holds
@@ -139,8 +140,8 @@ TEST(TrackStraightLine, RejectsANonPositiveStep) {
 TEST(TurningPivot, AGraspFromAboveOnTheAxisTurnsTheWristAlone) {
   tandem_test::KettlePivot k;
   const Eigen::Vector3d axis_object = k.X_base_object0.inverse() * k.pivot_base;
-  const twin::Pose X_object_tool = Eigen::Translation3d(axis_object.x(), axis_object.y(), 0.20) *
-                                   Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());
+  const twin::Pose X_object_tool =
+      Eigen::Translation3d(axis_object.x(), axis_object.y(), 0.20) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());
   const twin::Pose X_base_tool0 = k.X_base_object0 * X_object_tool;
   // A start with room for joint 7 to turn +60°.
   std::optional<Eigen::VectorXd> q0;
@@ -160,28 +161,28 @@ TEST(TurningPivot, AGraspFromAboveOnTheAxisTurnsTheWristAlone) {
     const twin::Pose X_tool = k.model.chain().toolPose(q);
     const twin::Pose X_want = rotatedAboutPivot(k.X_base_object0, k.pivot_base, p.angles[i]) * X_object_tool;
     worst_position = std::max(worst_position, (X_tool.translation() - X_want.translation()).norm());
-    worst_orientation = std::max(worst_orientation, Eigen::AngleAxisd(X_want.linear().transpose() * X_tool.linear()).angle());
+    worst_orientation =
+        std::max(worst_orientation, Eigen::AngleAxisd(X_want.linear().transpose() * X_tool.linear()).angle());
     worst_arm = std::max(worst_arm, (q.head<6>() - q0->head<6>()).cwiseAbs().maxCoeff());
   }
   EXPECT_LE(worst_position, 1e-6);
   EXPECT_LE(worst_orientation, 1e-6);
   EXPECT_LE(worst_arm, 1e-6);
   EXPECT_NEAR(p.track.waypoints.back()[6] - (*q0)[6], -turn, 1e-6);
-  EXPECT_THROW((void)turningPivot(k.ik, k.X_base_object0, k.pivot_base, X_object_tool, 0.0, turn, q0->head<6>(),
-                                  1.0 * kDeg),
-               std::invalid_argument);
+  EXPECT_THROW(
+      (void)turningPivot(k.ik, k.X_base_object0, k.pivot_base, X_object_tool, 0.0, turn, q0->head<6>(), 1.0 * kDeg),
+      std::invalid_argument);
   EXPECT_THROW((void)turningPivot(k.ik, k.X_base_object0, k.pivot_base, X_object_tool, 0.0, turn, *q0, 0.0),
                std::invalid_argument);
 }
-
 
 // The straight approach the task and the sweep share: from the grasp back
 // along the tool's −z to the pre-grasp, each IK point on the line; a validity
 // that rejects every state stops it with a collision.
 TEST(ApproachToGrasp, RunsFromTheGraspBackAlongTheApproachAxis) {
   tandem_test::KettlePivot k;
-  const twin::Pose X_base_tool = k.X_base_object0 * Eigen::Translation3d(0.0, 0.0, 0.20) *
-                                 Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());
+  const twin::Pose X_base_tool =
+      k.X_base_object0 * Eigen::Translation3d(0.0, 0.0, 0.20) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());
   std::vector<Eigen::VectorXd> sols;
   for (double q7 = -2.5; q7 <= 2.5 && sols.empty(); q7 += 0.1) sols = k.ik.solve(X_base_tool, q7);
   ASSERT_FALSE(sols.empty()) << "no IK solution above the kettle";

@@ -60,9 +60,7 @@ class PlaceTest : public ::testing::Test {
   // through, and a filter's rejections account for what it dropped (valid
   // when the search exhausted its candidates, i.e. on failure).
   static void expectExhaustedChain(const std::vector<tp::StageReport>& stages, const std::set<std::string>& filters) {
-    for (std::size_t s = 1; s < stages.size(); ++s) {
-      EXPECT_EQ(stages[s].in, stages[s - 1].out) << stages[s].name;
-    }
+    for (std::size_t s = 1; s < stages.size(); ++s) { EXPECT_EQ(stages[s].in, stages[s - 1].out) << stages[s].name; }
     for (const auto& s : stages) {
       if (!filters.contains(s.name)) continue;
       const std::size_t rejected = std::accumulate(s.rejections.begin(), s.rejections.end(), std::size_t{0},
@@ -78,7 +76,8 @@ class PlaceTest : public ::testing::Test {
 
 const std::vector<std::string> kStages{"orientations_PO", "upright",  "places_PL",     "placement_poses", "grasps_GL",
                                        "ik_pick",         "ik_place", "path_approach", "path_return"};
-const std::set<std::string> kFilters{"upright", "placement_poses", "ik_pick", "ik_place", "path_approach", "path_return"};
+const std::set<std::string> kFilters{"upright",  "placement_poses", "ik_pick",
+                                     "ik_place", "path_approach",   "path_return"};
 
 }  // namespace
 
@@ -151,8 +150,7 @@ TEST_F(PlaceTest, ARegionSmallerThanTheFootprintFailsAtThePlacementPoses) {
   req.place.region_max_y = -0.285;
   const tp::PlanResult r = planner_->plan(req, *world_);
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.reason.find("every place on table puts the footprint outside the region"), std::string::npos)
-      << r.reason;
+  EXPECT_NE(r.reason.find("every place on table puts the footprint outside the region"), std::string::npos) << r.reason;
   ASSERT_EQ(r.stages.size(), kStages.size());
   EXPECT_GT(r.stages[3].in, 0u);
   EXPECT_EQ(r.stages[3].name, "placement_poses");

@@ -148,9 +148,7 @@ TEST(PregraspGlobalSelection, FindsTheBestPosturePerSampledAngleOnTheManifold) {
   ASSERT_GE(candidates.size(), 5u);
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     expectOnManifold(s, candidates[i], "candidate " + std::to_string(i));
-    if (i > 0) {
-      EXPECT_LE(candidates[i - 1].cost, candidates[i].cost);
-    }
+    if (i > 0) { EXPECT_LE(candidates[i - 1].cost, candidates[i].cost); }
     // Angles are the samples −π + k·10°.
     const double k = (candidates[i].object_angle + kPi) / o.angle_step;
     EXPECT_NEAR(k, std::round(k), 1e-9);
@@ -250,9 +248,7 @@ TEST(PregraspRefinement, RotationBeatsTheBestDirectGraspOfAHeavyKettle) {
   const PregraspResult d = optimizePregraspPosture(pandaIk(), s, direct);
   const PregraspResult r = optimizePregraspPosture(pandaIk(), s, PregraspOptions{});
   ASSERT_TRUE(r.refined.has_value()) << r.reason;
-  if (d.refined) {
-    EXPECT_GT(r.refined->payload_margin_kg, d.refined->payload_margin_kg + 0.1);
-  }
+  if (d.refined) { EXPECT_GT(r.refined->payload_margin_kg, d.refined->payload_margin_kg + 0.1); }
   EXPECT_NE(r.refined->object_angle, 0.0);
 }
 
@@ -288,9 +284,7 @@ TEST(PregraspOptionsCheck, BadOptionsAndSetupThrowNamingTheField) {
   const auto message = [&](PregraspOptions o, PivotSetup setup) {
     try {
       (void)optimizePregraspPosture(pandaIk(), setup, o);
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
+    } catch (const std::invalid_argument& e) { return std::string(e.what()); }
     return std::string("no throw");
   };
   PregraspOptions o;

@@ -99,9 +99,7 @@ TEST_P(SweepOrientation, PregraspRotatePlansWhereTheSweepCountsARotation) {
   EXPECT_LT(std::distance(names.begin(), last_turn.base()), std::distance(names.begin(), approach) + 1);
   // Every turning trajectory is a pivot on the support.
   for (const auto& a : plan.actions) {
-    if (a.name == "turn") {
-      EXPECT_TRUE(std::get<twin::JointTrajectory>(a.command).held_object_on_support);
-    }
+    if (a.name == "turn") { EXPECT_TRUE(std::get<twin::JointTrajectory>(a.command).held_object_on_support); }
   }
 }
 

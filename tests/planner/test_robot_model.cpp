@@ -5,8 +5,8 @@
 #include <tandem/twin/loaders.hpp>
 #include <tandem_test/chain_sampling.hpp>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include <numbers>
 #include <random>
@@ -42,8 +42,8 @@ TEST(RobotModel, LumpsTheHandAndFingersIntoLinkSeven) {
   // (0.73 kg), the TCP frame (1 g) and two 15 g fingers.
   EXPECT_NEAR(model.body(0).mass, 4.970684, 1e-12);
   EXPECT_NEAR(model.body(6).mass, 0.735522 + 0.001 + 0.73 + 0.001 + 0.03, 1e-12);
-  EXPECT_NEAR(model.movingMass(), 4.970684 + 0.646926 + 3.228604 + 3.587895 + 1.225946 + 1.666555 +
-                                      0.735522 + 0.762, 1e-9);
+  EXPECT_NEAR(model.movingMass(), 4.970684 + 0.646926 + 3.228604 + 3.587895 + 1.225946 + 1.666555 + 0.735522 + 0.762,
+              1e-9);
   // The lumped COM of link 7's body is the mass-weighted mean (in link 7's
   // frame: link8 and the hand frame sit 0.107 m up z).
   const double m7 = 0.735522, mh = 0.73, mf = 0.015, ml8 = 0.001, mtcp = 0.001;
@@ -116,7 +116,7 @@ Pose ur5Dh(const Eigen::VectorXd& q, int rows = 6) {
 
 TEST(Ur5ForwardKinematics, MatchesUniversalRobotsDhTable) {
   for (const std::string& path : {std::string(TANDEM_SOURCE_DIR) + "/scenarios/assets/robots/ur5/ur5.urdf",
-                                 std::string(TANDEM_TEST_DATA_DIR) + "/urdf/ur5_no_geometry.urdf"}) {
+                                  std::string(TANDEM_TEST_DATA_DIR) + "/urdf/ur5_no_geometry.urdf"}) {
     const auto ur5 = tandem::twin::loadUrdf(path, tandem::twin::AssetResolver{});
     const RobotModel model(ur5, "base_link", "tool0");
     ASSERT_EQ(model.dof(), 6);

@@ -104,7 +104,8 @@ TEST_F(ShowTest, TurningVisibilityOffChangesTheGrasp) {
   ASSERT_TRUE(without.plan->grasp_index && with.plan->grasp_index);
   EXPECT_NE(*without.plan->grasp_index, *with.plan->grasp_index);
   // Off, the chosen hold is still scored: less of the horse shows than with it on.
-  const tp::VisibilityScore v_off = tandem_test::heldObjectVisibility(*world_, planner_->chain(), *without.plan, "alice");
+  const tp::VisibilityScore v_off =
+      tandem_test::heldObjectVisibility(*world_, planner_->chain(), *without.plan, "alice");
   EXPECT_NEAR(*without.plan->visible_fraction, v_off.visible_fraction, 1e-9);
   EXPECT_LT(v_off.visible_fraction, *with.plan->visible_fraction);
   // No render stage when it is off.
@@ -162,11 +163,13 @@ TEST_F(ShowTest, AScreenBeforeThePersonFailsNamingTheStages) {
                             "no point the human sees at that effort within the robot's reach"),
             std::string::npos)
       << res.reason;
-  EXPECT_NE(res.reason.find("every hold of the toy_horse whose grasp can be picked shows the human less than 90% of the object "
-                            "with the robot drawn"),
+  EXPECT_NE(res.reason.find(
+                "every hold of the toy_horse whose grasp can be picked shows the human less than 90% of the object "
+                "with the robot drawn"),
             std::string::npos)
       << res.reason;
-  const auto vis = std::find_if(res.stages.begin(), res.stages.end(), [](const auto& s) { return s.name == "visibility"; });
+  const auto vis =
+      std::find_if(res.stages.begin(), res.stages.end(), [](const auto& s) { return s.name == "visibility"; });
   ASSERT_NE(vis, res.stages.end());
   EXPECT_GT(vis->in, 0u);
   EXPECT_EQ(vis->out, 0u);

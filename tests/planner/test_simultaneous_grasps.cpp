@@ -17,11 +17,11 @@ using tandem::planner::computeGripperGrasps;
 using tandem::planner::computeHumanHandGrasps;
 using tandem::planner::computeSimultaneousGrasps;
 using tandem::planner::GraspOptions;
+using tandem::planner::gripperBoxes;
 using tandem::planner::GripperGeometry;
 using tandem::planner::GripperGrasp;
-using tandem::planner::gripperBoxes;
-using tandem::planner::HandGrasp;
 using tandem::planner::handBoxes;
+using tandem::planner::HandGrasp;
 using tandem::planner::HumanHandGeometry;
 using tandem::planner::OrientedBox;
 using tandem::planner::SimultaneousOptions;
@@ -83,9 +83,8 @@ Scene makeScene(TriangleMesh mesh, const Eigen::Vector3d& com) {
 }
 
 Scene bottleScene() {
-  return makeScene(
-      tandem::twin::loadMesh(std::string(TANDEM_SOURCE_DIR) + "/scenarios/assets/objects/bottle.obj"),
-      Eigen::Vector3d(0.0, 0.0, 0.1));
+  return makeScene(tandem::twin::loadMesh(std::string(TANDEM_SOURCE_DIR) + "/scenarios/assets/objects/bottle.obj"),
+                   Eigen::Vector3d(0.0, 0.0, 0.1));
 }
 
 TEST(BoxSeparation, AxisAlignedGapIsExactAndOverlapIsNotPositive) {
@@ -113,8 +112,8 @@ TEST(SimultaneousGrasps, EveryBottlePairIsCollisionFreeByBruteForce) {
   ASSERT_FALSE(s.hand_grasps.empty());
   SimultaneousOptions options;
   options.max_pairs = 300;
-  const auto pairs = computeSimultaneousGrasps(s.gripper_grasps, GripperGeometry{}, s.hand_grasps,
-                                               HumanHandGeometry{}, options);
+  const auto pairs =
+      computeSimultaneousGrasps(s.gripper_grasps, GripperGeometry{}, s.hand_grasps, HumanHandGeometry{}, options);
   ASSERT_FALSE(pairs.empty());
   EXPECT_LE(pairs.size(), options.max_pairs);
   for (std::size_t i = 0; i < pairs.size(); ++i) {
@@ -136,8 +135,8 @@ TEST(SimultaneousGrasps, BottleHasGripperOnTopWithTheHandAroundTheBody) {
   const Scene s = bottleScene();
   SimultaneousOptions options;
   options.max_pairs = 1000000;
-  const auto pairs = computeSimultaneousGrasps(s.gripper_grasps, GripperGeometry{}, s.hand_grasps,
-                                               HumanHandGeometry{}, options);
+  const auto pairs =
+      computeSimultaneousGrasps(s.gripper_grasps, GripperGeometry{}, s.hand_grasps, HumanHandGeometry{}, options);
   int top_and_body = 0;
   for (const auto& p : pairs) {
     const double z_tool = s.gripper_grasps[p.gripper].X_object_tool.translation().z();
@@ -151,8 +150,8 @@ TEST(SimultaneousGrasps, TinyCubeHasNoRoomForTwoHands) {
   const Scene s = makeScene(tandem_test::boxMesh(Eigen::Vector3d(0.02, 0.02, 0.02)), Eigen::Vector3d::Zero());
   ASSERT_FALSE(s.gripper_grasps.empty());
   ASSERT_FALSE(s.hand_grasps.empty());
-  EXPECT_TRUE(computeSimultaneousGrasps(s.gripper_grasps, GripperGeometry{}, s.hand_grasps, HumanHandGeometry{})
-                  .empty());
+  EXPECT_TRUE(
+      computeSimultaneousGrasps(s.gripper_grasps, GripperGeometry{}, s.hand_grasps, HumanHandGeometry{}).empty());
 }
 
 TEST(SimultaneousGrasps, MaxPairsCapsAndBadOptionsThrow) {
@@ -163,9 +162,9 @@ TEST(SimultaneousGrasps, MaxPairsCapsAndBadOptionsThrow) {
                 .size(),
             3u);
   options.min_clearance = -0.1;
-  EXPECT_THROW((void)computeSimultaneousGrasps(s.gripper_grasps, GripperGeometry{}, s.hand_grasps,
-                                               HumanHandGeometry{}, options),
-               std::invalid_argument);
+  EXPECT_THROW(
+      (void)computeSimultaneousGrasps(s.gripper_grasps, GripperGeometry{}, s.hand_grasps, HumanHandGeometry{}, options),
+      std::invalid_argument);
   EXPECT_TRUE(computeSimultaneousGrasps({}, GripperGeometry{}, s.hand_grasps, HumanHandGeometry{}).empty());
 }
 

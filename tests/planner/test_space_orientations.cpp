@@ -75,7 +75,8 @@ TEST(SpaceOrientations, SamplesAreDistinctAndSpreadOut) {
   const auto samples = sampleSpaceOrientations(resolution);
   double closest = std::numbers::pi;
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    for (std::size_t j = i + 1; j < samples.size(); ++j) closest = std::min(closest, rotationDistance(samples[i], samples[j]));
+    for (std::size_t j = i + 1; j < samples.size(); ++j)
+      closest = std::min(closest, rotationDistance(samples[i], samples[j]));
   }
   EXPECT_GT(closest, 0.2 * resolution);
 }

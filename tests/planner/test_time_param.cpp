@@ -42,7 +42,8 @@ TEST(TimeParametrization, NeverExceedsVelocityOrAccelerationLimits) {
     EXPECT_EQ(t.positions.back(), path.back());
     // Every waypoint is a sample (the arm stops on it).
     for (const auto& w : path) {
-      EXPECT_TRUE(std::any_of(t.positions.begin(), t.positions.end(), [&](const Eigen::VectorXd& p) { return p == w; }));
+      EXPECT_TRUE(
+          std::any_of(t.positions.begin(), t.positions.end(), [&](const Eigen::VectorXd& p) { return p == w; }));
     }
     // Velocities (first divided differences) and accelerations (second ones:
     // an average of q̈ over the samples' span, so bounded by its maximum).
@@ -70,18 +71,18 @@ TEST(TimeParametrization, OneJointSegmentTakesTheTimeOptimalProfile) {
   o.velocity_scale = 1.0;
   o.acceleration_scale = 1.0;
   // 2 rad at v = 1, a = 2: 0.5 s up, 1.5 s coasting, 0.5 s down.
-  const auto trapezoid = tp::timeParametrizeTrapezoidal({Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, 2.0)},
-                                                        names(1), v, a, o);
+  const auto trapezoid =
+      tp::timeParametrizeTrapezoidal({Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, 2.0)}, names(1), v, a, o);
   EXPECT_NEAR(trapezoid.duration(), 2.5, 1e-12);
   // 0.125 rad never reaches v: a triangle of 2·sqrt(d/a) = 0.5 s.
-  const auto triangle = tp::timeParametrizeTrapezoidal(
-      {Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, 0.125)}, names(1), v, a, o);
+  const auto triangle = tp::timeParametrizeTrapezoidal({Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, 0.125)},
+                                                       names(1), v, a, o);
   EXPECT_NEAR(triangle.duration(), 0.5, 1e-12);
   // Halving both scales (v = 0.5, a = 1): 0.5 s ramps over 0.25 rad, 1.75 rad coasting in 3.5 s.
   o.velocity_scale = 0.5;
   o.acceleration_scale = 0.5;
-  const auto slow = tp::timeParametrizeTrapezoidal({Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, 2.0)},
-                                                   names(1), v, a, o);
+  const auto slow =
+      tp::timeParametrizeTrapezoidal({Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, 2.0)}, names(1), v, a, o);
   EXPECT_NEAR(slow.duration(), 4.5, 1e-12);
   // Samples no farther apart than the period.
   for (std::size_t k = 1; k < slow.time_from_start.size(); ++k) {

@@ -70,8 +70,8 @@ TEST(VisibilityScore, CubeStraightAheadOfTheEyeMatchesItsAnalyticProjectedArea) 
   person.pose = makePose({0.3, -0.2, 0.0}, Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ())));
   // The sizes keep the square's edges away from pixel centres (it is centred
   // on a pixel corner), so the 5% is the model's, not the raster's, error.
-  for (const CubeCase& c : {CubeCase{640, 480, 0.10, 1.0}, CubeCase{160, 120, 0.20, 0.8},
-                            CubeCase{320, 240, 0.15, 1.5}}) {
+  for (const CubeCase& c :
+       {CubeCase{640, 480, 0.10, 1.0}, CubeCase{160, 120, 0.20, 0.8}, CubeCase{320, 240, 0.15, 1.5}}) {
     VisibilityParams params;
     params.width = c.width;
     params.height = c.height;
@@ -159,7 +159,8 @@ TEST(VisibilityScore, RendererAgreesWithRayCastsOnSeededPoses) {
     fractions += " " + std::to_string(reference.visible_fraction);
     ASSERT_GT(reference.alone_pixels, 20) << k;
     EXPECT_NEAR(static_cast<double>(rendered[k].alone_pixels), static_cast<double>(reference.alone_pixels),
-                0.05 * reference.alone_pixels) << k;
+                0.05 * reference.alone_pixels)
+        << k;
     EXPECT_NEAR(rendered[k].score, reference.score, 0.05 * reference.score + 2.0 / reference.fov_pixels) << k;
     EXPECT_NEAR(rendered[k].visible_fraction, reference.visible_fraction, 0.05) << k;
     if (reference.visible_fraction > 0.05 && reference.visible_fraction < 0.95) ++partial;

@@ -21,8 +21,7 @@ class AssetResolverTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    root_ = fs::temp_directory_path() /
-            ("tandem_asset_resolver_" + std::to_string(::getpid()) + "_" + info->name());
+    root_ = fs::temp_directory_path() / ("tandem_asset_resolver_" + std::to_string(::getpid()) + "_" + info->name());
     fs::remove_all(root_);
     fs::create_directories(root_ / "ref" / "robot");
     fs::create_directories(root_ / "search");
@@ -95,8 +94,7 @@ TEST_F(AssetResolverTest, PackageFoundFromReferrerAncestors) {
   EXPECT_EQ(AssetResolver{}.resolve("package://pkg/meshes/a.stl", dir("ref/robot")), file);
   // And DIR/rest on an ancestor: the referrer's own folder is the package.
   const std::string own = touch("ref/robot/meshes/b.stl");
-  EXPECT_EQ(AssetResolver{}.resolve("package://robot_description/meshes/b.stl", dir("ref/robot")),
-            own);
+  EXPECT_EQ(AssetResolver{}.resolve("package://robot_description/meshes/b.stl", dir("ref/robot")), own);
 }
 
 TEST_F(AssetResolverTest, UnresolvableGivesNullopt) {

@@ -39,11 +39,11 @@ constexpr double kPi = 3.14159265358979323846;
 // ---------------------------------------------------------------------------------------
 
 struct MeshSpec {
-  const char* file;      // relative to scenarios/assets
-  Eigen::Vector3d lo;    // documented bounding box (m), object frame
+  const char* file;    // relative to scenarios/assets
+  Eigen::Vector3d lo;  // documented bounding box (m), object frame
   Eigen::Vector3d hi;
-  double volume;         // m^3, signed-tetrahedra volume reported by make_assets.py
-  int grip_axis;         // axis whose extent a parallel gripper closes across; -1: none
+  double volume;  // m^3, signed-tetrahedra volume reported by make_assets.py
+  int grip_axis;  // axis whose extent a parallel gripper closes across; -1: none
 };
 
 void PrintTo(const MeshSpec& spec, std::ostream* os) { *os << spec.file; }
@@ -70,8 +70,7 @@ int countBadEdges(const TriangleMesh& mesh) {
   std::vector<int> id(mesh.vertices.size());
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     const auto& v = mesh.vertices[i];
-    id[i] = weld.emplace(std::array<double, 3>{v.x(), v.y(), v.z()}, static_cast<int>(weld.size()))
-                .first->second;
+    id[i] = weld.emplace(std::array<double, 3>{v.x(), v.y(), v.z()}, static_cast<int>(weld.size())).first->second;
   }
   std::map<std::pair<int, int>, int> edges;
   for (const auto& t : mesh.triangles) {
@@ -150,8 +149,7 @@ const std::array<ArmJoint, 7> kArmLimits = {{
     {-2.8973, 2.8973, 2.6100, 12.0},
 }};
 // Gaz et al. 2019, link masses (kg).
-const std::array<double, 7> kGazMass = {4.970684, 0.646926, 3.228604, 3.587895,
-                                        1.225946, 1.666555, 0.735522};
+const std::array<double, 7> kGazMass = {4.970684, 0.646926, 3.228604, 3.587895, 1.225946, 1.666555, 0.735522};
 
 // Franka's DH table, Craig convention: (a, d, alpha) into frames 1..7 and the flange.
 struct Dh {
@@ -191,8 +189,7 @@ std::map<std::string, Pose> dhChain(const std::array<double, 7>& q, const Pose& 
 }
 
 const RobotDescription& panda() {
-  static const RobotDescription robot =
-      tandem::twin::loadUrdf(kUrdf, tandem::twin::AssetResolver{});
+  static const RobotDescription robot = tandem::twin::loadUrdf(kUrdf, tandem::twin::AssetResolver{});
   return robot;
 }
 
@@ -253,8 +250,7 @@ TEST(PandaUrdf, LinksHaveGazInertialsAndPrimitiveCollisionGeometry) {
     // Positive definite, symmetric inertia about the COM.
     const Eigen::Matrix3d& I = link->inertial->inertia;
     EXPECT_TRUE(I.isApprox(I.transpose())) << link->name;
-    EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues().minCoeff(), 0.0)
-        << link->name;
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues().minCoeff(), 0.0) << link->name;
   }
   // Gaz et al.: link 1 COM (3.875e-3, 2.081e-3, 0), Ixx = 0.70337; link 7 COM z = 6.1597e-2.
   const auto& in1 = *robot.findLink("panda_link1")->inertial;
@@ -262,9 +258,8 @@ TEST(PandaUrdf, LinksHaveGazInertialsAndPrimitiveCollisionGeometry) {
   EXPECT_NEAR(in1.inertia(0, 0), 0.70337, 1e-9);
   EXPECT_NEAR(robot.findLink("panda_link7")->inertial->origin.translation().z(), 6.1597e-2, 1e-9);
 
-  for (const char* name : {"panda_link0", "panda_link1", "panda_link2", "panda_link3",
-                           "panda_link4", "panda_link5", "panda_link6", "panda_link7",
-                           "panda_hand", "panda_leftfinger", "panda_rightfinger"}) {
+  for (const char* name : {"panda_link0", "panda_link1", "panda_link2", "panda_link3", "panda_link4", "panda_link5",
+                           "panda_link6", "panda_link7", "panda_hand", "panda_leftfinger", "panda_rightfinger"}) {
     const auto* link = robot.findLink(name);
     ASSERT_NE(link, nullptr) << name;
     EXPECT_FALSE(link->collisions.empty()) << name;
@@ -283,8 +278,7 @@ TEST(PandaUrdf, LinksHaveGazInertialsAndPrimitiveCollisionGeometry) {
 
 void expectPoseNear(const Pose& actual, const Pose& expected, const std::string& what) {
   EXPECT_LT((actual.translation() - expected.translation()).norm(), 1e-9)
-      << what << ": at " << actual.translation().transpose() << ", expected "
-      << expected.translation().transpose();
+      << what << ": at " << actual.translation().transpose() << ", expected " << expected.translation().transpose();
   EXPECT_LT((actual.linear() - expected.linear()).norm(), 1e-9) << what;
 }
 
@@ -293,17 +287,12 @@ TEST(PandaUrdf, ForwardKinematicsAtZeroMatchesFrankaDh) {
   // Arm straight up, flange pointing down: z = 0.333 + 0.316 + 0.384 - 0.107.
   ASSERT_TRUE(poses.count("panda_link8"));
   ASSERT_TRUE(poses.count("panda_hand_tcp"));
-  EXPECT_LT((poses.at("panda_link8").translation() - Eigen::Vector3d(0.088, 0.0, 0.926)).norm(),
-            1e-9);
-  EXPECT_LT((poses.at("panda_hand_tcp").translation() -
-             Eigen::Vector3d(0.088, 0.0, 0.926 - 0.1034)).norm(),
-            1e-9);
+  EXPECT_LT((poses.at("panda_link8").translation() - Eigen::Vector3d(0.088, 0.0, 0.926)).norm(), 1e-9);
+  EXPECT_LT((poses.at("panda_hand_tcp").translation() - Eigen::Vector3d(0.088, 0.0, 0.926 - 0.1034)).norm(), 1e-9);
   EXPECT_TRUE(poses.at("panda_hand_tcp").linear().col(2).isApprox(-Eigen::Vector3d::UnitZ(), 1e-9));
   // Hand (and TCP) rotated -pi/4 about the flange z.
-  const Eigen::Matrix3d R_8_tcp =
-      poses.at("panda_link8").linear().transpose() * poses.at("panda_hand_tcp").linear();
-  EXPECT_TRUE(R_8_tcp.isApprox(
-      Eigen::AngleAxisd(-kPi / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix(), 1e-9));
+  const Eigen::Matrix3d R_8_tcp = poses.at("panda_link8").linear().transpose() * poses.at("panda_hand_tcp").linear();
+  EXPECT_TRUE(R_8_tcp.isApprox(Eigen::AngleAxisd(-kPi / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix(), 1e-9));
   const auto dh = dhChain({0, 0, 0, 0, 0, 0, 0}, Pose::Identity());
   for (const auto& [name, X] : dh) {
     ASSERT_TRUE(poses.count(name)) << name;

@@ -10,8 +10,8 @@
 
 namespace {
 
-using tandem::twin::ConvexHull;
 using tandem::twin::computeConvexHull;
+using tandem::twin::ConvexHull;
 
 // Every face is planar (within `planarity`, m), CCW seen from outside (its polygon's area vector
 // points along the normal), and every point lies on the inner side.
@@ -155,9 +155,9 @@ TEST(ConvexHull, DegenerateSetsGiveNoFacesAndZeroVolume) {
       {},
       {{0, 0, 0}},
       {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}},
-      {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {3, 3, 3}, {-1, -1, -1}},      // collinear
+      {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {3, 3, 3}, {-1, -1, -1}},     // collinear
       {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0.5, 0.2, 0.0}},  // coplanar
-      {{1, 2, 3}, {1, 2, 3}, {1, 2, 3}, {1, 2, 3}},                    // coincident
+      {{1, 2, 3}, {1, 2, 3}, {1, 2, 3}, {1, 2, 3}},                   // coincident
   };
   for (const auto& s : sets) {
     const auto hull = computeConvexHull(s);

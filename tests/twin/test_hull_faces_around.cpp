@@ -169,12 +169,12 @@ std::vector<std::vector<Eigen::Vector2d>> polygonCases() {
     for (int k = 0; k < n; ++k) {
       Eigen::Vector2d p;
       switch (kind) {
-        case 0: p = Eigen::Vector2d(0.05 * u(rng), 0.05 * u(rng)); break;                 // generic
-        case 1:                                                                             // a strip
-        case 2: p = R * Eigen::Vector2d(0.002 * (k % 2), 0.02 * (k / 2)); break;           // axis-aligned
-        case 3: p = R * Eigen::Vector2d(0.05 * u(rng), scale * u(rng)); break;            // near-collinear
+        case 0: p = Eigen::Vector2d(0.05 * u(rng), 0.05 * u(rng)); break;                        // generic
+        case 1:                                                                                  // a strip
+        case 2: p = R * Eigen::Vector2d(0.002 * (k % 2), 0.02 * (k / 2)); break;                 // axis-aligned
+        case 3: p = R * Eigen::Vector2d(0.05 * u(rng), scale * u(rng)); break;                   // near-collinear
         case 4: p = R * Eigen::Vector2d(k == 0 ? 0.05 : scale * u(rng), scale * u(rng)); break;  // a needle
-        default: p = Eigen::Vector2d(0.01 * (k % 3), 0.01 * ((k / 3) % 2)); break;         // duplicates
+        default: p = Eigen::Vector2d(0.01 * (k % 3), 0.01 * ((k / 3) % 2)); break;               // duplicates
       }
       pts.push_back(p + offset);
     }
@@ -229,15 +229,15 @@ TEST(HullPolygonHelpers, BoxMayHoldNeedsTheMarginInsideOnBothAxes) {
 TriangleMesh sliverCube() {
   const double d = 5e-13;
   TriangleMesh m;
-  m.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1},
+  m.vertices = {{0, 0, 0}, {1, 0, 0},     {1, 1, 0},     {0, 1, 0},     {0, 0, 1},
                 {1, 0, 1}, {1, 1, 1 - d}, {0, 1, 1 - d}, {1, 1 - d, 1}, {0, 1 - d, 1}};
-  m.triangles = {{0, 2, 1}, {0, 3, 2},                         // bottom, z = 0
-                 {0, 1, 5}, {0, 5, 4},                         // y = 0
-                 {0, 4, 9}, {0, 9, 7}, {0, 7, 3},              // x = 0
-                 {1, 2, 6}, {1, 6, 8}, {1, 8, 5},              // x = 1
-                 {4, 5, 8}, {4, 8, 9},                         // top, z = 1
-                 {3, 7, 6}, {3, 6, 2},                         // y = 1
-                 {7, 9, 8}, {7, 8, 6}};                        // the bevel
+  m.triangles = {{0, 2, 1}, {0, 3, 2},             // bottom, z = 0
+                 {0, 1, 5}, {0, 5, 4},             // y = 0
+                 {0, 4, 9}, {0, 9, 7}, {0, 7, 3},  // x = 0
+                 {1, 2, 6}, {1, 6, 8}, {1, 8, 5},  // x = 1
+                 {4, 5, 8}, {4, 8, 9},             // top, z = 1
+                 {3, 7, 6}, {3, 6, 2},             // y = 1
+                 {7, 9, 8}, {7, 8, 6}};            // the bevel
   return m;
 }
 

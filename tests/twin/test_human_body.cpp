@@ -200,8 +200,10 @@ TEST(HumanBodyGeometryTest, SeatedBodyIsLowerByTheHipToSeatDrop) {
   const double H = 1.70;
   double standing_top = -std::numeric_limits<double>::infinity();
   double sitting_top = standing_top;
-  for (const auto& g : humanBodyGeometry(person(Posture::standing, H))) standing_top = std::max(standing_top, extentOf(g).max_z);
-  for (const auto& g : humanBodyGeometry(person(Posture::sitting, H))) sitting_top = std::max(sitting_top, extentOf(g).max_z);
+  for (const auto& g : humanBodyGeometry(person(Posture::standing, H)))
+    standing_top = std::max(standing_top, extentOf(g).max_z);
+  for (const auto& g : humanBodyGeometry(person(Posture::sitting, H)))
+    sitting_top = std::max(sitting_top, extentOf(g).max_z);
   EXPECT_NEAR(standing_top - sitting_top, (0.530 - 0.285) * H, 1e-6);
 }
 

@@ -38,9 +38,7 @@ bool windsOutward(const TriangleMesh& m, const Eigen::Vector3d& inside) {
   return true;
 }
 
-TEST(MeshBounds, EmptyMeshHasEmptyBounds) {
-  EXPECT_TRUE(TriangleMesh{}.bounds().isEmpty());
-}
+TEST(MeshBounds, EmptyMeshHasEmptyBounds) { EXPECT_TRUE(TriangleMesh{}.bounds().isEmpty()); }
 
 TEST(MeshBounds, BoundsEnclosesVertices) {
   TriangleMesh m;
@@ -134,8 +132,8 @@ TEST(Shape, FactoriesRejectNegativeOrNullInput) {
 }
 
 TEST(VolumeProperties, OffsetBoxCentroidFollowsTranslation) {
-  const Pose X = makePose({10.0, -4.0, 2.5},
-                          Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())));
+  const Pose X =
+      makePose({10.0, -4.0, 2.5}, Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())));
   const TriangleMesh m = transformed(tessellate(Shape::box({0.3, 0.2, 0.1})), X);
   const auto p = volumeProperties(m);
   EXPECT_NEAR(p.volume, 0.3 * 0.2 * 0.1, 1e-12);

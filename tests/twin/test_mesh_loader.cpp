@@ -11,9 +11,7 @@ namespace {
 
 constexpr double kTol = 1e-6;  // m; the files are written with 6 digits at most
 
-std::string meshPath(const std::string& name) {
-  return std::string(TANDEM_TEST_DATA_DIR) + "/meshes/" + name;
-}
+std::string meshPath(const std::string& name) { return std::string(TANDEM_TEST_DATA_DIR) + "/meshes/" + name; }
 
 Eigen::AlignedBox3d boundsOf(const TriangleMesh& m) {
   Eigen::AlignedBox3d b;
@@ -107,21 +105,15 @@ TEST(MeshLoaderTest, FlatSquareLoads) {
   expectBounds(m, Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 1, 0));
 }
 
-TEST(MeshLoaderTest, MissingFileThrows) {
-  expectInputErrorNaming(meshPath("no_such_mesh.stl"), "not found");
-}
+TEST(MeshLoaderTest, MissingFileThrows) { expectInputErrorNaming(meshPath("no_such_mesh.stl"), "not found"); }
 
 TEST(MeshLoaderTest, DirectoryThrows) {
   expectInputErrorNaming(std::string(TANDEM_TEST_DATA_DIR) + "/meshes", "not found");
 }
 
-TEST(MeshLoaderTest, GarbageBytesThrow) {
-  expectInputErrorNaming(meshPath("garbage.stl"), "cannot read mesh");
-}
+TEST(MeshLoaderTest, GarbageBytesThrow) { expectInputErrorNaming(meshPath("garbage.stl"), "cannot read mesh"); }
 
-TEST(MeshLoaderTest, FileWithoutTrianglesThrows) {
-  expectInputErrorNaming(meshPath("empty.obj"), "no triangles");
-}
+TEST(MeshLoaderTest, FileWithoutTrianglesThrows) { expectInputErrorNaming(meshPath("empty.obj"), "no triangles"); }
 
 }  // namespace
 }  // namespace tandem::twin

@@ -40,8 +40,9 @@ TEST(PlacementCheck, BoxStandingOnItsFaceStays) {
   EXPECT_LT(std::abs(moved.z()), 2.5e-3);
   EXPECT_LT(check.rotation, 1e-2);
   // The caller's world did not move.
-  EXPECT_NEAR((world.objectPose("block").translation() - Eigen::Vector3d(0.5, 0.4, tandem_test::kTableTopZ + kHalfZ)).norm(),
-              0.0, 1e-12);
+  EXPECT_NEAR(
+      (world.objectPose("block").translation() - Eigen::Vector3d(0.5, 0.4, tandem_test::kTableTopZ + kHalfZ)).norm(),
+      0.0, 1e-12);
 }
 
 TEST(PlacementCheck, BoxTiltedOntoAnEdgeFalls) {

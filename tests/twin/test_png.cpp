@@ -21,8 +21,7 @@ class PngTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("tandem_png_" + std::string(info->name()) + "_" + std::to_string(getpid()));
+    dir_ = fs::temp_directory_path() / ("tandem_png_" + std::string(info->name()) + "_" + std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -88,9 +87,7 @@ TEST_F(PngTest, WritingIntoMissingDirectoryThrowsNamingPathAndLeavesNoFile) {
   try {
     writePng(p, pattern(4, 4));
     FAIL() << "writePng did not throw";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
-  }
+  } catch (const std::runtime_error& e) { EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what(); }
   EXPECT_FALSE(fs::exists(p));
   EXPECT_EQ(filesInDir(), 0u);
 }
@@ -108,9 +105,7 @@ TEST_F(PngTest, ReadingMissingFileThrowsNamingPath) {
   try {
     (void)readPng(p);
     FAIL() << "readPng did not throw";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
-  }
+  } catch (const std::runtime_error& e) { EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what(); }
 }
 
 TEST_F(PngTest, ReadingGarbageThrowsNamingPath) {
@@ -121,9 +116,7 @@ TEST_F(PngTest, ReadingGarbageThrowsNamingPath) {
   try {
     (void)readPng(p);
     FAIL() << "readPng did not throw";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
-  }
+  } catch (const std::runtime_error& e) { EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what(); }
   writeBytes(p, {});
   EXPECT_THROW((void)readPng(p), std::runtime_error);
 }

@@ -102,10 +102,8 @@ TEST(Renderer, PixelCountScalesWithInverseSquareDistance) {
   Renderer r;
   const Camera c = camera(320, 240);
   const MeshPtr cube = boxMesh({0.3, 0.3, 0.3});
-  const double near_count = static_cast<double>(
-      coverage(r.renderIds({item(cube, {1.5, 0, 0}, 1)}, c), 1).count);
-  const double far_count = static_cast<double>(
-      coverage(r.renderIds({item(cube, {3.0, 0, 0}, 1)}, c), 1).count);
+  const double near_count = static_cast<double>(coverage(r.renderIds({item(cube, {1.5, 0, 0}, 1)}, c), 1).count);
+  const double far_count = static_cast<double>(coverage(r.renderIds({item(cube, {3.0, 0, 0}, 1)}, c), 1).count);
   const double expected_ratio = std::pow((3.0 - 0.15) / (1.5 - 0.15), 2);
   EXPECT_NEAR(near_count / far_count, expected_ratio, 0.06 * expected_ratio);
 }
@@ -123,9 +121,7 @@ TEST(Renderer, IdsDecodeExactly) {
     centres[ids[i]] = p;
   }
   const IdImage img = r.renderIds(items, c);
-  for (const auto& [id, p] : centres) {
-    EXPECT_EQ(at(img, project(c, p)), id) << std::hex << id;
-  }
+  for (const auto& [id, p] : centres) { EXPECT_EQ(at(img, project(c, p)), id) << std::hex << id; }
   std::set<std::uint32_t> seen(img.ids.begin(), img.ids.end());
   std::set<std::uint32_t> expected(std::begin(ids), std::end(ids));
   expected.insert(0);
@@ -193,9 +189,9 @@ TEST(Renderer, ColorImageShowsBackgroundWhereNothingIs) {
 
   // A red cube turned so three faces show with different shading.
   DrawItem cube = item(boxMesh({0.5, 0.5, 0.5}), {2.5, 0, 0}, 1, Rgba(0.9f, 0.1f, 0.1f, 1.0f));
-  cube.X_W_item.linear() = (Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ()) *
-                            Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitY()))
-                               .toRotationMatrix();
+  cube.X_W_item.linear() =
+      (Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitY()))
+          .toRotationMatrix();
   const ColorImage img = r.renderColor({cube}, c);
   ASSERT_EQ(img.width, 160);
   ASSERT_EQ(img.height, 120);
@@ -228,8 +224,7 @@ TEST(Renderer, ColorAndIdsAgreeOnSilhouette) {
   const IdImage ids = r.renderIds(items, c);
   std::size_t mismatches = 0;
   for (std::size_t i = 0; i < ids.ids.size(); ++i) {
-    const bool covered = color.rgb[3 * i] != empty.rgb[3 * i] ||
-                         color.rgb[3 * i + 1] != empty.rgb[3 * i + 1] ||
+    const bool covered = color.rgb[3 * i] != empty.rgb[3 * i] || color.rgb[3 * i + 1] != empty.rgb[3 * i + 1] ||
                          color.rgb[3 * i + 2] != empty.rgb[3 * i + 2];
     if (covered != (ids.ids[i] == 3u)) ++mismatches;
   }
@@ -298,9 +293,7 @@ TEST(Renderer, BadMeshThrowsAndRendererRecovers) {
   // Throws inside the translucent pass of the colour image, which turns depth
   // writes off; the next frames must still resolve occlusion.
   EXPECT_THROW((void)r.renderColor({cube, bad}, c), std::invalid_argument);
-  for (int i = 0; i < 2; ++i) {
-    EXPECT_EQ(coverage(r.renderIds({cube, behind}, c), 4).count, expected) << i;
-  }
+  for (int i = 0; i < 2; ++i) { EXPECT_EQ(coverage(r.renderIds({cube, behind}, c), 4).count, expected) << i; }
 }
 
 TEST(Renderer, RejectsInvalidCamera) {

@@ -27,8 +27,11 @@ DrawItem item(MeshPtr mesh, const Pose& X_W, std::uint32_t id) {
 DrawList scene() {
   DrawList items;
   items.push_back(item(boxMesh({0.3, 0.3, 0.3}), makePose({2.0, 0.1, 0.0}), 1));
-  items.push_back(item(boxMesh({0.2, 0.6, 0.1}), makePose({1.5, 0.0, 0.05}, Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitX()))), 2));
-  items.push_back(item(std::make_shared<const TriangleMesh>(tessellate(Shape::sphere(0.15))), makePose({2.5, -0.3, -0.1}), 3));
+  items.push_back(item(boxMesh({0.2, 0.6, 0.1}),
+                       makePose({1.5, 0.0, 0.05}, Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitX()))),
+                       2));
+  items.push_back(
+      item(std::make_shared<const TriangleMesh>(tessellate(Shape::sphere(0.15))), makePose({2.5, -0.3, -0.1}), 3));
   items.push_back(item(boxMesh({0.1, 0.1, 0.1}), makePose({-1.0, 0.0, 0.0}), 4));  // behind the camera
   return items;
 }
@@ -114,7 +117,8 @@ TEST(RendererCountIds, PerViewPosesOverrideTheListAndDoNotLeakBetweenTiles) {
     moved[0].X_W_item = poses[k];
     const IdImage img = renderer.renderIds(moved, cam);
     EXPECT_NEAR(static_cast<double>(counts[k].id_pixels), static_cast<double>(countInRect(img, {0, 0, 160, 120}, 7)),
-                2.0) << k;
+                2.0)
+        << k;
   }
 }
 

@@ -73,8 +73,8 @@ void expectCountsOfTheFullRender(Renderer& renderer, const DrawList& items, std:
   for (std::size_t i = 0; i < items.size(); ++i) view.draws.push_back({i, items[i].X_W_item});
   const IdCount n = renderer.countIds(items, {view}).front();
   const std::int64_t visible = count(renderer.renderIds(items, cam), counted_id);
-  const std::int64_t alone =
-      count(renderer.renderIds({items[static_cast<std::size_t>(coverage)]}, cam), items[static_cast<std::size_t>(coverage)].id);
+  const std::int64_t alone = count(renderer.renderIds({items[static_cast<std::size_t>(coverage)]}, cam),
+                                   items[static_cast<std::size_t>(coverage)].id);
   ASSERT_GT(alone, 50) << what;  // the case really is in view
   EXPECT_NEAR(static_cast<double>(n.id_pixels), static_cast<double>(visible), 2.0) << what;
   EXPECT_NEAR(static_cast<double>(n.coverage_pixels), static_cast<double>(alone), 2.0) << what;

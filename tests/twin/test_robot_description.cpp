@@ -53,11 +53,12 @@ RobotDescription smallTree() {
   r.joints.push_back(makeJoint("j_rev", JointType::revolute, "base", "l1", rev_origin));
   r.joints.push_back(makeJoint("j_pri", JointType::prismatic, "l1", "l2", translation(0.0, 0.3, 0.0), {1.0, 1.0, 0.0}));
   r.joints.push_back(makeJoint("j_fix", JointType::fixed, "l2", "tool", translation(0.0, 0.0, 0.05)));
-  Joint mim = makeJoint("j_mim", JointType::revolute, "l1", "l3", translation(0.0, -0.1, 0.0), Eigen::Vector3d::UnitX());
+  Joint mim =
+      makeJoint("j_mim", JointType::revolute, "l1", "l3", translation(0.0, -0.1, 0.0), Eigen::Vector3d::UnitX());
   mim.mimic = Mimic{"j_rev", 2.0, -kPi / 2};
   r.joints.push_back(mim);
-  r.joints.push_back(makeJoint("j_cont", JointType::continuous, "base", "l4", translation(0.0, 0.0, 1.0),
-                               Eigen::Vector3d::UnitY()));
+  r.joints.push_back(
+      makeJoint("j_cont", JointType::continuous, "base", "l4", translation(0.0, 0.0, 1.0), Eigen::Vector3d::UnitY()));
   return r;
 }
 

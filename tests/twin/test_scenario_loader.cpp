@@ -19,9 +19,7 @@ namespace {
 constexpr double kTol = 1e-9;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-std::string scenarioPath(const std::string& name) {
-  return std::string(TANDEM_TEST_DATA_DIR) + "/scenarios/" + name;
-}
+std::string scenarioPath(const std::string& name) { return std::string(TANDEM_TEST_DATA_DIR) + "/scenarios/" + name; }
 
 // --- InputError ------------------------------------------------------------
 
@@ -45,18 +43,14 @@ TEST(InputErrorTest, EmptyKeyIsLeftOut) {
 TEST(InputErrorTest, IsARuntimeError) {
   try {
     throw InputError("f", 1, "k", "m");
-  } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "f:1: k: m");
-  }
+  } catch (const std::runtime_error& e) { EXPECT_STREQ(e.what(), "f:1: k: m"); }
 }
 
 // --- a valid scenario ------------------------------------------------------
 
 class ValidScenarioTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    scenario_ = new Scenario(loadScenario(scenarioPath("valid.yaml"), AssetResolver{}));
-  }
+  static void SetUpTestSuite() { scenario_ = new Scenario(loadScenario(scenarioPath("valid.yaml"), AssetResolver{})); }
   static void TearDownTestSuite() {
     delete scenario_;
     scenario_ = nullptr;
@@ -80,8 +74,7 @@ TEST_F(ValidScenarioTest, RobotBaseJointsArmAndGripper) {
   EXPECT_NE(r.urdf_path.find("arm.urdf"), std::string::npos);
   EXPECT_TRUE(r.base_pose.translation().isApprox(Eigen::Vector3d(0, 0, 0.74), kTol));
   // yaw 90deg: x maps to y.
-  EXPECT_TRUE(
-      (r.base_pose.linear() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY(), kTol));
+  EXPECT_TRUE((r.base_pose.linear() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY(), kTol));
   ASSERT_EQ(r.initial_joints.size(), 3u);
   EXPECT_NEAR(r.initial_joints.at("j1"), -45 * kDeg, kTol);
   EXPECT_NEAR(r.initial_joints.at("j2"), 0.5, kTol);
@@ -104,8 +97,7 @@ TEST_F(ValidScenarioTest, HumansWithValuesAndDefaults) {
   EXPECT_NEAR(alice.eye_pitch, 15 * kDeg, kTol);
   EXPECT_TRUE(alice.pose.translation().isApprox(Eigen::Vector3d(1.2, 0, 0), kTol));
   // yaw 180deg: she faces -x, towards the robot.
-  EXPECT_TRUE(
-      (alice.pose.linear() * Eigen::Vector3d::UnitX()).isApprox(-Eigen::Vector3d::UnitX(), kTol));
+  EXPECT_TRUE((alice.pose.linear() * Eigen::Vector3d::UnitX()).isApprox(-Eigen::Vector3d::UnitX(), kTol));
   EXPECT_TRUE(alice.rgba.isApprox(Rgba(0.9f, 0.7f, 0.6f, 1.0f)));
   const HumanSpec& bob = s().scene.humans[1];
   const HumanSpec defaults;
@@ -155,8 +147,7 @@ TEST_F(ValidScenarioTest, ObjectWithComQuaternionAndColour) {
   EXPECT_TRUE(cube.front.isApprox(Eigen::Vector3d(0, 0.6, 0.8), kTol));
   EXPECT_TRUE(cube.top.isApprox(Eigen::Vector3d(0, -0.8, 0.6), kTol));
   // 90deg about z.
-  EXPECT_TRUE(
-      (cube.pose.linear() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY(), 1e-6));
+  EXPECT_TRUE((cube.pose.linear() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY(), 1e-6));
   EXPECT_TRUE(cube.rgba.isApprox(Rgba(0.2f, 0.8f, 0.2f, 1.0f)));
   // cube.dae spans z in [0, 1] (its node lifts it); scaled by 0.04.
   const Eigen::AlignedBox3d b = cube.mesh->bounds();
@@ -224,16 +215,13 @@ TEST(ScenarioLoaderTest, MissingFileNamesTheFile) {
   try {
     (void)loadScenario(path, AssetResolver{});
     FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), path);
-  }
+  } catch (const InputError& e) { EXPECT_EQ(e.file(), path); }
 }
 
 TEST(ScenarioLoaderTest, AssetsFoundThroughSearchDirs) {
   // minimal.yaml's relative paths also resolve when the file is read through
   // a search dir: here a mesh is named relative to the test data root.
-  const Scenario s = loadScenario(scenarioPath("minimal.yaml"),
-                                  AssetResolver({std::string(TANDEM_TEST_DATA_DIR)}));
+  const Scenario s = loadScenario(scenarioPath("minimal.yaml"), AssetResolver({std::string(TANDEM_TEST_DATA_DIR)}));
   EXPECT_NE(s.scene.objects[0].mesh_path.find("cube.obj"), std::string::npos);
 }
 
@@ -311,36 +299,48 @@ const BadCase kBadCases[] = {
     BadCase{"negative_mass.yaml", "objects[0].mass", "expected a number > 0"},
     BadCase{"stature_out_of_range.yaml", "humans[0].stature", "[0.5, 2.5]"},
     // Failure policies (on_failure).
-    BadCase{"policy_not_known.yaml", "sequence[0].on_failure", "expected abort, skip, {retry: N} or {fallback: [steps]}, got \"retry\""},
+    BadCase{"policy_not_known.yaml", "sequence[0].on_failure",
+            "expected abort, skip, {retry: N} or {fallback: [steps]}, got \"retry\""},
     BadCase{"policy_list.yaml", "sequence[0].on_failure", "got a list"},
     BadCase{"policy_unknown_key.yaml", "sequence[0].on_failure.retries", "unknown key"},
     BadCase{"retry_count.yaml", "sequence[0].on_failure.retry", "whole number of retries in [1, 10], got 0"},
     BadCase{"retry_and_fallback.yaml", "sequence[0].on_failure.fallback", "either retry or fallback, not both"},
     BadCase{"fallback_empty.yaml", "sequence[0].on_failure.fallback", "at least one fallback step"},
-    BadCase{"fallback_nested.yaml", "sequence[0].on_failure.fallback[0].on_failure.fallback", "cannot have fallbacks of its own"},
-    BadCase{"fallback_skip.yaml", "sequence[0].on_failure.fallback[0].on_failure", "expected abort or {retry: N} (inside a fallback), got \"skip\""},
+    BadCase{"fallback_nested.yaml", "sequence[0].on_failure.fallback[0].on_failure.fallback",
+            "cannot have fallbacks of its own"},
+    BadCase{"fallback_skip.yaml", "sequence[0].on_failure.fallback[0].on_failure",
+            "expected abort or {retry: N} (inside a fallback), got \"skip\""},
     BadCase{"fallback_unknown_object.yaml", "sequence[0].on_failure.fallback[0].object", "unknown object \"cup\""},
     // Pre-grasp rotation before a transport step (pregrasp) and its expectations.
     BadCase{"pregrasp_auto_not_bool.yaml", "sequence[0].pregrasp.auto", "expected true or false"},
-    BadCase{"pregrasp_negative_margin.yaml", "sequence[0].pregrasp.min_payload_margin_kg", "expected a mass in [0, 100] kg, got -0.5"},
+    BadCase{"pregrasp_negative_margin.yaml", "sequence[0].pregrasp.min_payload_margin_kg",
+            "expected a mass in [0, 100] kg, got -0.5"},
     BadCase{"pregrasp_unknown_key.yaml", "sequence[0].pregrasp.min_margin", "unknown key"},
-    BadCase{"pregrasp_not_transport.yaml", "sequence[0].pregrasp", "only a transport step (make_accessible) takes pregrasp"},
+    BadCase{"pregrasp_not_transport.yaml", "sequence[0].pregrasp",
+            "only a transport step (make_accessible) takes pregrasp"},
     BadCase{"pregrasp_not_map.yaml", "sequence[0].pregrasp", "expected a map"},
-    BadCase{"expect_turn_error_range.yaml", "expectations.objects[0].max_turn_error", "expected an angle in [0, 180deg]"},
+    BadCase{"expect_turn_error_range.yaml", "expectations.objects[0].max_turn_error",
+            "expected an angle in [0, 180deg]"},
     // Expectations from a human's eye, and on the pose and hold after the run.
     BadCase{"expect_faces_unknown_human.yaml", "expectations.objects[0].faces_eye", "unknown human \"bob\""},
     BadCase{"expect_hidden_unknown_human.yaml", "expectations.objects[0].hidden_from", "unknown human \"bob\""},
-    BadCase{"expect_front_angle_range.yaml", "expectations.objects[0].max_front_angle", "expected an angle in [0, 180deg]"},
-    BadCase{"expect_visible_fraction_range.yaml", "expectations.objects[0].min_visible_fraction", "expected a fraction in [0, 1], got 1.5"},
-    BadCase{"expect_hidden_fraction_range.yaml", "expectations.objects[0].max_visible_fraction", "expected a fraction in [0, 1], got -0.1"},
-    BadCase{"expect_hidden_effort_unknown.yaml", "expectations.objects[0].hidden_effort", "expected an effort to see: none, head, torso or whole_body, got \"arm\""},
+    BadCase{"expect_front_angle_range.yaml", "expectations.objects[0].max_front_angle",
+            "expected an angle in [0, 180deg]"},
+    BadCase{"expect_visible_fraction_range.yaml", "expectations.objects[0].min_visible_fraction",
+            "expected a fraction in [0, 1], got 1.5"},
+    BadCase{"expect_hidden_fraction_range.yaml", "expectations.objects[0].max_visible_fraction",
+            "expected a fraction in [0, 1], got -0.1"},
+    BadCase{"expect_hidden_effort_unknown.yaml", "expectations.objects[0].hidden_effort",
+            "expected an effort to see: none, head, torso or whole_body, got \"arm\""},
     BadCase{"expect_refinement_alone.yaml", "expectations.objects[0].max_front_angle", "refines faces_eye"},
-    BadCase{"expect_faces_and_hidden.yaml", "expectations.objects[0].hidden_from", "cannot both face alice's eye and be hidden from it"},
+    BadCase{"expect_faces_and_hidden.yaml", "expectations.objects[0].hidden_from",
+            "cannot both face alice's eye and be hidden from it"},
     BadCase{"expect_top_tilt_range.yaml", "expectations.objects[0].max_top_tilt", "expected an angle in [0, 180deg]"},
     BadCase{"expect_top_tilt_min_above_max.yaml", "expectations.objects[0].min_top_tilt", "exceeds max_top_tilt"},
     BadCase{"expect_held_not_bool.yaml", "expectations.objects[0].held", "expected true or false"},
     BadCase{"expect_grasp_offset_negative.yaml", "expectations.objects[0].max_grasp_offset", "expected a number >= 0"},
-    BadCase{"expect_grasp_offset_min_above_max.yaml", "expectations.objects[0].min_grasp_offset", "min_grasp_offset 0.05 m exceeds max_grasp_offset 0.02 m"},
+    BadCase{"expect_grasp_offset_min_above_max.yaml", "expectations.objects[0].min_grasp_offset",
+            "min_grasp_offset 0.05 m exceeds max_grasp_offset 0.02 m"},
     BadCase{"expect_grasp_offset_not_held.yaml", "expectations.objects[0].max_grasp_offset", "says held: false"},
 };
 
@@ -380,19 +380,15 @@ class InlineScenarioTest : public ::testing::Test {
     return loadScenario(path_, AssetResolver{});
   }
 
-  std::string path_ = (std::filesystem::temp_directory_path() /
-                       ("tandem_inline_" + std::to_string(::getpid()) + ".yaml"))
-                          .string();
+  std::string path_ =
+      (std::filesystem::temp_directory_path() / ("tandem_inline_" + std::to_string(::getpid()) + ".yaml")).string();
 };
 
 TEST_F(InlineScenarioTest, RpyIsExtrinsicXThenYThenZ) {
-  const Pose X = loadWithObjectPose("{xyz: [1, 2, 3], rpy: [\"90deg\", 0, 1.5707963267948966]}")
-                     .scene.objects[0]
-                     .pose;
-  const Eigen::Matrix3d expected =
-      (Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()) *
-       Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitX()))
-          .toRotationMatrix();
+  const Pose X = loadWithObjectPose("{xyz: [1, 2, 3], rpy: [\"90deg\", 0, 1.5707963267948966]}").scene.objects[0].pose;
+  const Eigen::Matrix3d expected = (Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()) *
+                                    Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitX()))
+                                       .toRotationMatrix();
   EXPECT_TRUE(X.linear().isApprox(expected, kTol));
   EXPECT_TRUE(X.translation().isApprox(Eigen::Vector3d(1, 2, 3), kTol));
   // Body y: rolled onto world z, then yawed (about world z) stays there.

@@ -12,9 +12,7 @@ namespace {
 
 constexpr double kTol = 1e-9;
 
-std::string urdfPath(const std::string& name) {
-  return std::string(TANDEM_TEST_DATA_DIR) + "/urdf/" + name;
-}
+std::string urdfPath(const std::string& name) { return std::string(TANDEM_TEST_DATA_DIR) + "/urdf/" + name; }
 
 const Link& linkNamed(const RobotDescription& r, const std::string& name) {
   for (const auto& l : r.links) {
@@ -41,8 +39,7 @@ TEST_F(ArmUrdfTest, NameRootAndDocumentOrder) {
   std::vector<std::string> links, joints;
   for (const auto& l : robot.links) links.push_back(l.name);
   for (const auto& j : robot.joints) joints.push_back(j.name);
-  EXPECT_EQ(links, (std::vector<std::string>{"base", "link1", "link2", "tool", "finger_left",
-                                             "finger_right"}));
+  EXPECT_EQ(links, (std::vector<std::string>{"base", "link1", "link2", "tool", "finger_left", "finger_right"}));
   EXPECT_EQ(joints, (std::vector<std::string>{"j1", "j2", "tool_joint", "finger1", "finger2"}));
 }
 
@@ -115,14 +112,12 @@ TEST_F(ArmUrdfTest, JointOriginRpy) {
   // j2: roll 90deg, so the joint frame's z is the parent's -y.
   const Joint& j2 = jointNamed(robot, "j2");
   EXPECT_TRUE(j2.origin.translation().isApprox(Eigen::Vector3d(0, 0, 0.2), kTol));
-  EXPECT_TRUE(
-      (j2.origin.linear() * Eigen::Vector3d::UnitZ()).isApprox(-Eigen::Vector3d::UnitY(), kTol));
+  EXPECT_TRUE((j2.origin.linear() * Eigen::Vector3d::UnitZ()).isApprox(-Eigen::Vector3d::UnitY(), kTol));
   // tool_joint: yaw 90deg, x maps to y.
   const Joint& tool = jointNamed(robot, "tool_joint");
   EXPECT_EQ(tool.type, JointType::fixed);
   EXPECT_FALSE(tool.movable());
-  EXPECT_TRUE(
-      (tool.origin.linear() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY(), kTol));
+  EXPECT_TRUE((tool.origin.linear() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY(), kTol));
 }
 
 TEST_F(ArmUrdfTest, PrismaticAndMimic) {
@@ -143,9 +138,7 @@ TEST_F(ArmUrdfTest, PrismaticAndMimic) {
 InputError loadError(const std::string& path) {
   try {
     (void)loadUrdf(path, AssetResolver{});
-  } catch (const InputError& e) {
-    return e;
-  }
+  } catch (const InputError& e) { return e; }
   ADD_FAILURE() << "expected an InputError for " << path;
   return InputError("", 0, "", "");
 }
@@ -156,8 +149,7 @@ TEST(UrdfLoaderTest, UnresolvableMeshNamesUrdfAndUri) {
   EXPECT_EQ(e.file(), path);
   EXPECT_EQ(e.line(), 6);
   EXPECT_EQ(e.key(), "package://nowhere/meshes/ghost.stl");
-  EXPECT_NE(std::string(e.what()).find("cannot find the mesh of link 'body'"), std::string::npos)
-      << e.what();
+  EXPECT_NE(std::string(e.what()).find("cannot find the mesh of link 'body'"), std::string::npos) << e.what();
 }
 
 TEST(UrdfLoaderTest, MeshThatCannotBeLoadedNamesUrdfAndUri) {

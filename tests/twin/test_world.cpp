@@ -50,7 +50,8 @@ TEST(WorldTest, ObjectWithoutMeshThrows) {
 TEST(WorldTest, InitialStateIsTheScenes) {
   const Scene scene = tandem_test::tableScene();
   const World world(scene);
-  for (const auto& [name, value] : tandem_test::pandaReady()) EXPECT_DOUBLE_EQ(world.jointPositions().at(name), value) << name;
+  for (const auto& [name, value] : tandem_test::pandaReady())
+    EXPECT_DOUBLE_EQ(world.jointPositions().at(name), value) << name;
   EXPECT_LT(poseError(world.objectPose("cube"), scene.objects.front().pose), 1e-12);
   EXPECT_LT(poseError(world.linkPose("panda_link0"), scene.robot.base_pose), 1e-12);
   EXPECT_FALSE(world.heldObject().has_value());
@@ -103,8 +104,8 @@ TEST(WorldTest, HandPushedIntoTheTableTouchesTheTable) {
   // The TCP 4 cm below the table top, away from the cube.
   world.setJointPositions(tandem_test::armConfiguration(scene, tandem_test::topDownTcp({0.45, 0.30, 0.70})));
   const auto contacts = world.robotContacts();
-  const auto it = std::find_if(contacts.begin(), contacts.end(),
-                               [](const Contact& c) { return c.body_b == "support/table"; });
+  const auto it =
+      std::find_if(contacts.begin(), contacts.end(), [](const Contact& c) { return c.body_b == "support/table"; });
   ASSERT_NE(it, contacts.end());
   EXPECT_EQ(it->body_a.rfind("robot/", 0), 0u) << it->body_a;
   EXPECT_LT(it->distance, -0.01);  // the fingers are 4 cm deep at the TCP
@@ -485,7 +486,8 @@ TEST(WorldTest, SupportTopOfARotatedBoxFollowsItsPose) {
   const World world(scene);
   const auto tops = world.supportTops();
   ASSERT_EQ(tops.size(), 2u);
-  const auto crate = std::find_if(tops.begin(), tops.end(), [](const SupportTop& t) { return t.body == "support/crate"; });
+  const auto crate =
+      std::find_if(tops.begin(), tops.end(), [](const SupportTop& t) { return t.body == "support/crate"; });
   ASSERT_NE(crate, tops.end());
   EXPECT_NEAR(crate->z, 0.10, 1e-9);
   EXPECT_NEAR(signedArea(crate->polygon), 0.2 * 0.4, 1e-9);
@@ -557,7 +559,8 @@ TEST(WorldTest, DrawListFollowsTheState) {
   const Link* hand = world.scene().robot.description->findLink("panda_hand");
   ASSERT_NE(hand, nullptr);
   ASSERT_FALSE(hand->visuals.empty());
-  const auto item = std::find_if(list.begin(), list.end(), [](const DrawItem& d) { return d.name == "robot/panda_hand"; });
+  const auto item =
+      std::find_if(list.begin(), list.end(), [](const DrawItem& d) { return d.name == "robot/panda_hand"; });
   ASSERT_NE(item, list.end());
   EXPECT_LT(poseError(world.linkPose("panda_hand").inverse() * item->X_W_item, hand->visuals.front().origin), 1e-12);
 }
@@ -622,7 +625,8 @@ TEST(RobotCollisionQueryTest, LeavesTheWorldUnchanged) {
   RobotCollisionQuery query(world, armSpec());
   // The TCP 4 cm below the table top: in collision, yet the world's arm stays put.
   const Scene& scene = world.scene();
-  const Eigen::VectorXd q = armVector(tandem_test::armConfiguration(scene, tandem_test::topDownTcp({0.45, 0.30, 0.70})));
+  const Eigen::VectorXd q =
+      armVector(tandem_test::armConfiguration(scene, tandem_test::topDownTcp({0.45, 0.30, 0.70})));
   EXPECT_TRUE(query.inCollision(q));
   EXPECT_EQ(world.jointPositions(), before);
   EXPECT_FALSE(world.robotInCollision());
@@ -635,7 +639,8 @@ TEST(RobotCollisionQueryTest, LeavesTheWorldUnchanged) {
 TEST(RobotCollisionQueryTest, IgnoreAndMarginFollowTheSpec) {
   World world(tandem_test::tableScene());
   const Scene& scene = world.scene();
-  const Eigen::VectorXd deep = armVector(tandem_test::armConfiguration(scene, tandem_test::topDownTcp({0.45, 0.30, 0.70})));
+  const Eigen::VectorXd deep =
+      armVector(tandem_test::armConfiguration(scene, tandem_test::topDownTcp({0.45, 0.30, 0.70})));
   EXPECT_FALSE(RobotCollisionQuery(world, armSpec(0.0, {"support/table"})).inCollision(deep));
   // Finger tips 1 cm above the table: free at margin 0, in contact at 2 cm.
   const Eigen::VectorXd above =
@@ -643,8 +648,8 @@ TEST(RobotCollisionQueryTest, IgnoreAndMarginFollowTheSpec) {
   EXPECT_FALSE(RobotCollisionQuery(world, armSpec(0.0)).inCollision(above));
   EXPECT_TRUE(RobotCollisionQuery(world, armSpec(0.02)).inCollision(above));
   // Finger tips 2 mm into the table: tolerated by a −5 mm margin.
-  const Eigen::VectorXd shallow =
-      armVector(tandem_test::armConfiguration(scene, tandem_test::topDownTcp({0.45, 0.30, kTableTopZ + 0.009 - 0.002})));
+  const Eigen::VectorXd shallow = armVector(
+      tandem_test::armConfiguration(scene, tandem_test::topDownTcp({0.45, 0.30, kTableTopZ + 0.009 - 0.002})));
   EXPECT_TRUE(RobotCollisionQuery(world, armSpec(0.0)).inCollision(shallow));
   EXPECT_FALSE(RobotCollisionQuery(world, armSpec(-0.005)).inCollision(shallow));
 }
@@ -700,8 +705,8 @@ TEST(RobotCollisionQueryTest, HeldObjectIsCheckedAgainstTheWorldAndTheArm) {
   EXPECT_FALSE(query.inCollision(armVector(tandem_test::pandaReady())));
   // TCP 6 cm above the table: the hand is clear, the held cube (centre 10 cm
   // below the TCP, 2.5 cm half size) is in the table.
-  const Eigen::VectorXd low = armVector(
-      tandem_test::armConfiguration(scene, tandem_test::topDownTcp({0.45, 0.30, kTableTopZ + 0.06})));
+  const Eigen::VectorXd low =
+      armVector(tandem_test::armConfiguration(scene, tandem_test::topDownTcp({0.45, 0.30, kTableTopZ + 0.06})));
   const auto pair = query.firstCollision(low);
   ASSERT_TRUE(pair.has_value());
   EXPECT_EQ(pair->first, "object/cube");
@@ -713,7 +718,8 @@ TEST(RobotCollisionQueryTest, HeldObjectIsCheckedAgainstTheWorldAndTheArm) {
 
 TEST(RobotCollisionQueryTest, SkippedPairsAndBadNames) {
   World world(tandem_test::tableScene());
-  EXPECT_THROW(RobotCollisionQuery(world, RobotCollisionQuerySpec{{"no_such_joint"}, {}, {}, 0.0}), std::invalid_argument);
+  EXPECT_THROW(RobotCollisionQuery(world, RobotCollisionQuerySpec{{"no_such_joint"}, {}, {}, 0.0}),
+               std::invalid_argument);
   RobotCollisionQuerySpec bad_pair = armSpec();
   bad_pair.skipped_link_pairs = {{"panda_link1", "no_such_link"}};
   EXPECT_THROW(RobotCollisionQuery(world, bad_pair), std::invalid_argument);

@@ -59,8 +59,7 @@ std::vector<fs::path> referrerAncestors(const std::string& referrer_dir) {
 
 }  // namespace
 
-AssetResolver::AssetResolver(std::vector<std::string> search_dirs)
-    : dirs_(std::move(search_dirs)) {}
+AssetResolver::AssetResolver(std::vector<std::string> search_dirs) : dirs_(std::move(search_dirs)) {}
 
 AssetResolver AssetResolver::fromEnvironment(std::vector<std::string> cli_dirs) {
   AssetResolver resolver(std::move(cli_dirs));
@@ -74,8 +73,7 @@ void AssetResolver::addSearchDir(const std::string& dir) {
   if (!dir.empty()) dirs_.push_back(dir);
 }
 
-std::optional<std::string> AssetResolver::resolve(const std::string& uri,
-                                                  const std::string& referrer_dir) const {
+std::optional<std::string> AssetResolver::resolve(const std::string& uri, const std::string& referrer_dir) const {
   if (uri.empty()) return std::nullopt;
   std::string_view rest = uri;
 

@@ -89,7 +89,8 @@ class SupportTree {
 
   int build(int first, int last) {
     Eigen::AlignedBox3d box;
-    for (int k = first; k < last; ++k) box.extend(points_[static_cast<std::size_t>(order_[static_cast<std::size_t>(k)])]);
+    for (int k = first; k < last; ++k)
+      box.extend(points_[static_cast<std::size_t>(order_[static_cast<std::size_t>(k)])]);
     const int index = static_cast<int>(nodes_.size());
     nodes_.push_back({box.center(), 0.5 * box.sizes(), first, 0, -1, -1});
     // Median split along the widest axis: depth <= log2(n / leaf) + 1, far
@@ -171,8 +172,7 @@ bool clusteredHull(const std::vector<Eigen::Vector3d>& points, double coplanar_t
                    ClusteredHull& out) {
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (!points[i].allFinite()) {
-      throw std::invalid_argument("computeConvexHull: point " + std::to_string(i) +
-                                  " is not finite (NaN or infinity)");
+      throw std::invalid_argument("computeConvexHull: point " + std::to_string(i) + " is not finite (NaN or infinity)");
     }
   }
   if (points.size() < 4) return false;
@@ -188,8 +188,7 @@ bool clusteredHull(const std::vector<Eigen::Vector3d>& points, double coplanar_t
   coords.reserve(points.size() * 3);
   for (const auto& p : points) coords.insert(coords.end(), {p.x(), p.y(), p.z()});
   btConvexHullComputer computer;
-  computer.compute(coords.data(), 3 * static_cast<int>(sizeof(double)), static_cast<int>(points.size()),
-                   0.0, 0.0);
+  computer.compute(coords.data(), 3 * static_cast<int>(sizeof(double)), static_cast<int>(points.size()), 0.0, 0.0);
   if (computer.vertices.size() < 4 || computer.faces.size() < 4) return false;
 
   // Use the input coordinates of the hull vertices (Bullet's own copies went

@@ -20,8 +20,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <memory>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -77,9 +77,7 @@ class ConvexMeshHull {
         ws_(workspace) {}
 
   // Whether the mesh is provably convex (see the file comment).
-  bool convex() {
-    return orient() && isGenusZero() && buildStars() && starsConvexAndLinked();
-  }
+  bool convex() { return orient() && isGenusZero() && buildStars() && starsConvexAndLinked(); }
 
   // The hull, or nullopt when the mesh is not provably convex.
   std::optional<ConvexHull> build() {
@@ -108,25 +106,25 @@ class ConvexMeshHull {
     // plane coordinates at the scale of the mesh and the point.
     const double slack = 1e-9 * (extent_ + magnitude_ + point.cwiseAbs().maxCoeff());
     int faces = 0;  // faces of build() so far: one per group
-    forEachGroup([&](int seed, const Eigen::Vector3d& n, const std::vector<int>& members,
-                     const Eigen::AlignedBox3d& box) {
-      const int index = faces++;
-      // First the plane-frame box of the members' bounding box, which holds
-      // their vertices' plane coordinates: most groups end here, without
-      // touching their vertices again.
-      const Eigen::Vector3d u = n.unitOrthogonal();
-      const Eigen::Vector3d w = n.cross(u);
-      const Eigen::Vector3d centre = box.center();
-      const Eigen::Vector3d half = 0.5 * box.sizes();
-      const Eigen::Vector2d c(u.dot(centre), w.dot(centre));
-      const Eigen::Vector2d r(u.cwiseAbs().dot(half), w.cwiseAbs().dot(half));
-      const Eigen::Vector2d q(u.dot(point), w.dot(point));
-      if (!detail::boxMayHold(c - r, c + r, q, margin, slack)) return;
-      collectVertices(n, members, index);
-      if (!detail::boxMayHold(ws_.lo, ws_.hi, q, margin, slack)) return;
-      out.face_index.push_back(index);
-      out.hull.faces.push_back(faceOf(seed, n, members));
-    });
+    forEachGroup(
+        [&](int seed, const Eigen::Vector3d& n, const std::vector<int>& members, const Eigen::AlignedBox3d& box) {
+          const int index = faces++;
+          // First the plane-frame box of the members' bounding box, which holds
+          // their vertices' plane coordinates: most groups end here, without
+          // touching their vertices again.
+          const Eigen::Vector3d u = n.unitOrthogonal();
+          const Eigen::Vector3d w = n.cross(u);
+          const Eigen::Vector3d centre = box.center();
+          const Eigen::Vector3d half = 0.5 * box.sizes();
+          const Eigen::Vector2d c(u.dot(centre), w.dot(centre));
+          const Eigen::Vector2d r(u.cwiseAbs().dot(half), w.cwiseAbs().dot(half));
+          const Eigen::Vector2d q(u.dot(point), w.dot(point));
+          if (!detail::boxMayHold(c - r, c + r, q, margin, slack)) return;
+          collectVertices(n, members, index);
+          if (!detail::boxMayHold(ws_.lo, ws_.hi, q, margin, slack)) return;
+          out.face_index.push_back(index);
+          out.hull.faces.push_back(faceOf(seed, n, members));
+        });
     keepFaceVertices(out.hull);
     return out;
   }
@@ -427,7 +425,8 @@ class ConvexMeshHull {
     }
     for (bool climbed = true; climbed;) {
       climbed = false;
-      for (int e = out_begin_[static_cast<std::size_t>(best)]; e < out_begin_[static_cast<std::size_t>(best) + 1]; ++e) {
+      for (int e = out_begin_[static_cast<std::size_t>(best)]; e < out_begin_[static_cast<std::size_t>(best) + 1];
+           ++e) {
         const int next = out_head_[static_cast<std::size_t>(e)];
         if (n.dot(at(next)) > n.dot(at(best))) {
           best = next;
@@ -507,7 +506,7 @@ class ConvexMeshHull {
   double magnitude_{0.0};  // m: the largest |coordinate| of a vertex
   double volume_{0.0};
   ConvexHullWorkspace::Buffers& ws_;
-  std::vector<std::array<int, 3>>& tris_ = ws_.tris;      // outward-wound copies, for an inward-wound mesh
+  std::vector<std::array<int, 3>>& tris_ = ws_.tris;  // outward-wound copies, for an inward-wound mesh
   const int* tri_data_{nullptr};  // 3 vertex indices per triangle, outward wound: the mesh's own, or tris_
   std::vector<Eigen::Vector3d>& normals_ = ws_.normals;  // unit, outward
   std::vector<double>& areas_ = ws_.areas;               // m²

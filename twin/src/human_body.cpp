@@ -54,7 +54,7 @@ HumanFrames humanFrames(const HumanSpec& human, const Anthropometry& t) {
   X_human_eye.linear() = Eigen::AngleAxisd(human.eye_pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
   f.X_W_eye = human.pose * X_human_eye;
   const double half_width = 0.5 * t.shoulder_width * H;
-  f.shoulders[0] = human.pose * Eigen::Vector3d(0.0, half_width, b.shoulder);   // left is +y
+  f.shoulders[0] = human.pose * Eigen::Vector3d(0.0, half_width, b.shoulder);  // left is +y
   f.shoulders[1] = human.pose * Eigen::Vector3d(0.0, -half_width, b.shoulder);
   f.arm_length = (t.upper_arm + t.forearm + 0.5 * t.hand) * H;
   f.seat_height = b.seat;
@@ -81,8 +81,7 @@ std::vector<Geometry> humanBodyGeometry(const HumanSpec& human, const Anthropome
   parts.push_back(part(Shape::box({torso_depth, shoulder_w, torso_top - torso_bottom}),
                        {0.0, 0.0, 0.5 * (torso_top + torso_bottom)}, shirt));
   // Neck between torso and head.
-  parts.push_back(part(Shape::cylinder(0.03 * H, head_z - torso_top),
-                       {0.0, 0.0, 0.5 * (head_z + torso_top)}, skin));
+  parts.push_back(part(Shape::cylinder(0.03 * H, head_z - torso_top), {0.0, 0.0, 0.5 * (head_z + torso_top)}, skin));
 
   // Upper arms hang at the sides; forearms rest forward (seated) or hang.
   const double arm_r = 0.025 * H;
@@ -119,8 +118,8 @@ std::vector<Geometry> humanBodyGeometry(const HumanSpec& human, const Anthropome
     const double seat_d = 0.45;
     parts.push_back(part(Shape::box({seat_d, 0.45, seat_t}), {0.5 * seat_d - 0.15, 0.0, b.seat - 0.5 * seat_t}, chair));
     const double back_h = 0.45;
-    parts.push_back(part(Shape::box({0.04, 0.45, back_h}),
-                         {-0.5 * torso_depth - 0.04, 0.0, b.seat + 0.5 * back_h}, chair));
+    parts.push_back(
+        part(Shape::box({0.04, 0.45, back_h}), {-0.5 * torso_depth - 0.04, 0.0, b.seat + 0.5 * back_h}, chair));
   }
 
   return parts;

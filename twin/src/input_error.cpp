@@ -6,8 +6,7 @@ namespace {
 
 // "FILE:LINE: KEY: MESSAGE"; ":LINE" is left out when the line is unknown (0)
 // and "KEY: " when the error is not about one key (a whole file, say).
-std::string formatMessage(const std::string& file, int line, const std::string& key,
-                          const std::string& message) {
+std::string formatMessage(const std::string& file, int line, const std::string& key, const std::string& message) {
   std::string text = file;
   if (line > 0) text += ":" + std::to_string(line);
   text += ": ";

@@ -17,8 +17,8 @@ namespace {
 // dimension is a caller's mistake, so the factories refuse it.
 void requireDimension(double value, const char* what) {
   if (!std::isfinite(value) || value < 0.0) {
-    throw std::invalid_argument(std::string("Shape: ") + what +
-                                " must be finite and >= 0, got " + std::to_string(value));
+    throw std::invalid_argument(std::string("Shape: ") + what + " must be finite and >= 0, got " +
+                                std::to_string(value));
   }
 }
 
@@ -27,8 +27,7 @@ TriangleMesh boxMesh(const Eigen::Vector3d& size) {
   TriangleMesh m;
   // Vertex i has coordinate sign bits (x: bit 0, y: bit 1, z: bit 2).
   for (int i = 0; i < 8; ++i) {
-    m.vertices.emplace_back((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(),
-                            (i & 4) ? h.z() : -h.z());
+    m.vertices.emplace_back((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z());
   }
   // Two triangles per face, counter-clockwise seen from outside.
   m.triangles = {
@@ -79,8 +78,8 @@ TriangleMesh sphereMesh(double radius, int segments) {
     const double polar = std::numbers::pi * s / stacks;
     for (int i = 0; i < segments; ++i) {
       const double a = 2.0 * std::numbers::pi * i / segments;
-      m.vertices.emplace_back(radius * std::sin(polar) * std::cos(a),
-                              radius * std::sin(polar) * std::sin(a), radius * std::cos(polar));
+      m.vertices.emplace_back(radius * std::sin(polar) * std::cos(a), radius * std::sin(polar) * std::sin(a),
+                              radius * std::cos(polar));
     }
   }
   const int south = static_cast<int>(m.vertices.size());
@@ -146,8 +145,7 @@ Shape Shape::fromMesh(MeshPtr mesh, const Eigen::Vector3d& scale) {
 
 TriangleMesh tessellate(const Shape& shape, int segments) {
   switch (shape.kind) {
-    case Shape::Kind::box:
-      return boxMesh(shape.box_size);
+    case Shape::Kind::box: return boxMesh(shape.box_size);
     case Shape::Kind::cylinder:
       if (segments < 3) throw std::invalid_argument("tessellate: cylinder needs segments >= 3");
       return cylinderMesh(shape.radius, shape.length, segments);

@@ -42,14 +42,11 @@ void appendMesh(const aiMesh& mesh, const Eigen::Matrix4d& T_file_node, Triangle
   }
 }
 
-void appendNode(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& T_file_parent,
-                TriangleMesh& out) {
+void appendNode(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& T_file_parent, TriangleMesh& out) {
   const Eigen::Matrix4d T_file_node = T_file_parent * toEigen(node.mTransformation);
   for (unsigned i = 0; i < node.mNumMeshes; ++i) {
     const unsigned m = node.mMeshes[i];
-    if (m < scene.mNumMeshes && scene.mMeshes[m] != nullptr) {
-      appendMesh(*scene.mMeshes[m], T_file_node, out);
-    }
+    if (m < scene.mNumMeshes && scene.mMeshes[m] != nullptr) { appendMesh(*scene.mMeshes[m], T_file_node, out); }
   }
   for (unsigned c = 0; c < node.mNumChildren; ++c) {
     if (node.mChildren[c] != nullptr) appendNode(scene, *node.mChildren[c], T_file_node, out);
@@ -91,13 +88,13 @@ TriangleMesh loadMesh(const std::string& path) {
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   // Only positions matter. Dropping normals, UVs and colours first lets
   // JoinIdenticalVertices weld an STL's per-facet corners into shared vertices.
-  importer.SetPropertyInteger(
-      AI_CONFIG_PP_RVC_FLAGS,
-      aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS | aiComponent_COLORS |
-          aiComponent_TEXCOORDS | aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
-          aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS | aiComponent_MATERIALS);
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
+                                                          aiComponent_COLORS | aiComponent_TEXCOORDS |
+                                                          aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
+                                                          aiComponent_TEXTURES | aiComponent_LIGHTS |
+                                                          aiComponent_CAMERAS | aiComponent_MATERIALS);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw InputError(path, 0, "", std::string("cannot read mesh: ") + importer.GetErrorString());
   }

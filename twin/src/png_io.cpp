@@ -21,8 +21,8 @@ namespace {
 
 // Larger images are refused before decoding: a corrupt or hostile header must
 // not make us allocate gigabytes.
-constexpr png_uint_32 kMaxSide = 1u << 15;                    // px
-constexpr std::size_t kMaxPixels = std::size_t{1} << 27;      // 128 Mpx
+constexpr png_uint_32 kMaxSide = 1u << 15;                // px
+constexpr std::size_t kMaxPixels = std::size_t{1} << 27;  // 128 Mpx
 
 std::string systemError() { return std::strerror(errno); }
 
@@ -31,17 +31,15 @@ std::string systemError() { return std::strerror(errno); }
 void writePng(const std::string& path, const ColorImage& image) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgb.size() != static_cast<std::size_t>(image.width) * image.height * 3) {
-    throw std::invalid_argument("writePng " + path + ": image is " + std::to_string(image.width) +
-                                "x" + std::to_string(image.height) + " px with " +
-                                std::to_string(image.rgb.size()) + " bytes; expected w*h*3 > 0");
+    throw std::invalid_argument("writePng " + path + ": image is " + std::to_string(image.width) + "x" +
+                                std::to_string(image.height) + " px with " + std::to_string(image.rgb.size()) +
+                                " bytes; expected w*h*3 > 0");
   }
   // Write a sibling temporary file, then rename it over `path`: rename is
   // atomic within a directory, so readers never see a half-written PNG.
   std::string tmp = path + ".tmp-XXXXXX";
   const int fd = mkstemp(tmp.data());
-  if (fd < 0) {
-    throw std::runtime_error("writePng: cannot create " + path + ": " + systemError());
-  }
+  if (fd < 0) { throw std::runtime_error("writePng: cannot create " + path + ": " + systemError()); }
   fchmod(fd, 0644);  // mkstemp makes 0600; an image is for others to read
   std::FILE* file = fdopen(fd, "wb");
   if (file == nullptr) {
@@ -77,9 +75,7 @@ ColorImage readPng(const std::string& path) {
   png.version = PNG_IMAGE_VERSION;
   // libpng reports a missing file only as a bare failure; say which.
   struct stat st {};
-  if (stat(path.c_str(), &st) != 0) {
-    throw std::runtime_error("readPng: cannot open " + path + ": " + systemError());
-  }
+  if (stat(path.c_str(), &st) != 0) { throw std::runtime_error("readPng: cannot open " + path + ": " + systemError()); }
   if (png_image_begin_read_from_file(&png, path.c_str()) == 0) {
     const std::string why = png.message;
     png_image_free(&png);
@@ -90,8 +86,7 @@ ColorImage readPng(const std::string& path) {
   // files expand to RGB exactly and are accepted alongside RGB and RGBA.
   if ((png.format & PNG_FORMAT_FLAG_LINEAR) != 0) {
     png_image_free(&png);
-    throw std::runtime_error("readPng: " + path +
-                             " has 16-bit channels; only 8-bit RGB or RGBA PNGs are supported");
+    throw std::runtime_error("readPng: " + path + " has 16-bit channels; only 8-bit RGB or RGBA PNGs are supported");
   }
   if (png.width == 0 || png.height == 0 || png.width > kMaxSide || png.height > kMaxSide ||
       std::size_t{png.width} * png.height > kMaxPixels) {

@@ -88,8 +88,8 @@ std::string eglError(const std::string& what) {
 void checkGl(const char* where) {
   const GLenum code = glGetError();
   if (code != GL_NO_ERROR) {
-    throw std::runtime_error(std::string("Renderer: ") + where + " failed (GL error " + hex(code) +
-                             " " + glErrorName(code) + ")");
+    throw std::runtime_error(std::string("Renderer: ") + where + " failed (GL error " + hex(code) + " " +
+                             glErrorName(code) + ")");
   }
 }
 
@@ -227,9 +227,7 @@ Eigen::Matrix4d glProjection(const Camera& c) {
 }
 
 void validateCamera(const Camera& c, GLint max_size) {
-  auto fail = [](const std::string& what) {
-    throw std::invalid_argument("Renderer: invalid camera: " + what);
-  };
+  auto fail = [](const std::string& what) { throw std::invalid_argument("Renderer: invalid camera: " + what); };
   if (c.width <= 0 || c.height <= 0 || c.width > max_size || c.height > max_size) {
     fail("size " + std::to_string(c.width) + "x" + std::to_string(c.height) + " px must be in [1, " +
          std::to_string(max_size) + "]");
@@ -238,8 +236,8 @@ void validateCamera(const Camera& c, GLint max_size) {
     fail("vertical_fov " + std::to_string(c.vertical_fov) + " rad must be in (0, pi)");
   }
   if (!(c.near_plane > 0.0 && c.far_plane > c.near_plane && std::isfinite(c.far_plane))) {
-    fail("need 0 < near_plane < far_plane, got " + std::to_string(c.near_plane) + ", " +
-         std::to_string(c.far_plane) + " m");
+    fail("need 0 < near_plane < far_plane, got " + std::to_string(c.near_plane) + ", " + std::to_string(c.far_plane) +
+         " m");
   }
   if (!c.X_W_camera.matrix().allFinite()) fail("X_W_camera is not finite");
 }
@@ -273,17 +271,16 @@ bool makeContext(EGLDisplay display, bool tracked, EglHandles& out, std::string&
   const bool surfaceless = hasExtension(extensions, "EGL_KHR_surfaceless_context");
   // The FBO carries colour and depth, so the config needs neither; a surface
   // type mask of 0 matches every config (the default would demand windows).
-  const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                   EGL_SURFACE_TYPE, surfaceless ? 0 : EGL_PBUFFER_BIT,
-                                   EGL_NONE};
+  const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE,
+                                   surfaceless ? 0 : EGL_PBUFFER_BIT, EGL_NONE};
   EGLConfig config = nullptr;
   EGLint count = 0;
   if (eglChooseConfig(display, config_attribs, &config, 1, &count) != EGL_TRUE || count < 1) {
     return giveUp(eglError("eglChooseConfig found no desktop-GL config"));
   }
-  const EGLint core33[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                           EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                           EGL_NONE};
+  const EGLint core33[] = {
+      EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
   EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, core33);
   if (context == EGL_NO_CONTEXT) {
     // Some drivers only give a compatibility context; it runs GLSL 3.30 too.
@@ -338,24 +335,21 @@ EglHandles createEgl() {
   };
 
   if (platform_base) {
-    auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-        eglGetProcAddress("eglGetPlatformDisplayEXT"));
-    auto queryDevices =
-        reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-    auto queryDeviceString = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(
-        eglGetProcAddress("eglQueryDeviceStringEXT"));
+    auto getPlatformDisplay =
+        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+    auto queryDeviceString =
+        reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
 
     if (getPlatformDisplay && queryDevices && hasExtension(client, "EGL_EXT_platform_device")) {
       std::array<EGLDeviceEXT, 16> devices{};
       EGLint n = 0;
       if (queryDevices(static_cast<EGLint>(devices.size()), devices.data(), &n) == EGL_TRUE) {
         for (EGLint i = 0; i < n; ++i) {
-          const char* device_ext =
-              queryDeviceString ? queryDeviceString(devices[i], EGL_EXTENSIONS) : nullptr;
+          const char* device_ext = queryDeviceString ? queryDeviceString(devices[i], EGL_EXTENSIONS) : nullptr;
           // Mesa's software device is what surfaceless gives anyway.
           if (hasExtension(device_ext, "EGL_MESA_device_software")) continue;
-          if (attempt("EGL device", getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i],
-                                                       display_attribs),
+          if (attempt("EGL device", getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], display_attribs),
                       tracked)) {
             return h;
           }
@@ -364,16 +358,16 @@ EglHandles createEgl() {
     }
     if (getPlatformDisplay && hasExtension(client, "EGL_MESA_platform_surfaceless")) {
       if (attempt("Mesa surfaceless",
-                  getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
-                                     display_attribs),
-                  tracked)) {
+                  getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, display_attribs), tracked)) {
         return h;
       }
     }
   }
   if (attempt("EGL_DEFAULT_DISPLAY", eglGetDisplay(EGL_DEFAULT_DISPLAY), false)) return h;
-  throw std::runtime_error("Renderer: no EGL display gave an OpenGL context (is Mesa's libegl-mesa0 "
-                           "installed?):" + errors);
+  throw std::runtime_error(
+      "Renderer: no EGL display gave an OpenGL context (is Mesa's libegl-mesa0 "
+      "installed?):" +
+      errors);
 }
 
 // Per-vertex position and face normal (item frame): the triangles are
@@ -544,7 +538,7 @@ struct Renderer::Impl {
   int atlas_width{0}, atlas_height{0};
   GLint max_renderbuffer_size{0};
   std::unordered_map<const TriangleMesh*, GpuMesh> meshes;
-  std::vector<std::uint8_t> readback;  // RGBA8, bottom row first; reused between frames
+  std::vector<std::uint8_t> readback;          // RGBA8, bottom row first; reused between frames
   std::vector<std::uint8_t> stencil_readback;  // countIds() coverage marks, bottom row first
 
   Impl() {
@@ -625,8 +619,8 @@ struct Renderer::Impl {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     if (camera.width != fbo_width || camera.height != fbo_height) {
       fbo_width = fbo_height = 0;  // until the storage below succeeds
-      allocateRenderbuffers(color_rb, depth_rb, camera.width, camera.height, GL_DEPTH_COMPONENT24,
-                            GL_DEPTH_ATTACHMENT, "framebuffer");
+      allocateRenderbuffers(color_rb, depth_rb, camera.width, camera.height, GL_DEPTH_COMPONENT24, GL_DEPTH_ATTACHMENT,
+                            "framebuffer");
       fbo_width = camera.width;
       fbo_height = camera.height;
     }
@@ -643,7 +637,7 @@ struct Renderer::Impl {
     auto it = meshes.find(mesh.get());
     if (it != meshes.end()) {
       if (!it->second.source.expired()) return &it->second;  // live object: same mesh
-      freeGpuMesh(it->second);                              // a new mesh at a freed address
+      freeGpuMesh(it->second);                               // a new mesh at a freed address
       meshes.erase(it);
     }
     evictExpired();
@@ -675,14 +669,12 @@ struct Renderer::Impl {
     glGenBuffers(1, &gpu.vbo);
     glBindVertexArray(gpu.vao);
     glBindBuffer(GL_ARRAY_BUFFER, gpu.vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
-                 GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
     constexpr GLsizei stride = 6 * sizeof(float);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
     glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
-                          reinterpret_cast<const void*>(3 * sizeof(float)));
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(3 * sizeof(float)));
     glBindVertexArray(0);
 
     std::vector<float> positions;
@@ -974,12 +966,10 @@ struct Renderer::Impl {
     for (const Tile& tile : batch) {
       const std::uint32_t id = views[tile.view].counted_id;
       const std::uint8_t want[4] = {static_cast<std::uint8_t>(id & 0xFFu), static_cast<std::uint8_t>((id >> 8) & 0xFFu),
-                                    static_cast<std::uint8_t>((id >> 16) & 0xFFu),
-                                    static_cast<std::uint8_t>(id >> 24)};
+                                    static_cast<std::uint8_t>((id >> 16) & 0xFFu), static_cast<std::uint8_t>(id >> 24)};
       std::int64_t n = 0;
       for (int row = 0; row < tile.crop.height; ++row) {
-        const std::uint8_t* p =
-            readback.data() + (static_cast<std::size_t>(tile.y + row) * used_width + tile.x) * 4;
+        const std::uint8_t* p = readback.data() + (static_cast<std::size_t>(tile.y + row) * used_width + tile.x) * 4;
         for (int col = 0; col < tile.crop.width; ++col, p += 4) {
           n += (p[0] == want[0] && p[1] == want[1] && p[2] == want[2] && p[3] == want[3]) ? 1 : 0;
         }
@@ -1005,9 +995,7 @@ ColorImage Renderer::renderColor(const DrawList& items, const Camera& camera) {
   return impl_->renderColor(items, camera);
 }
 
-IdImage Renderer::renderIds(const DrawList& items, const Camera& camera) {
-  return impl_->renderIds(items, camera);
-}
+IdImage Renderer::renderIds(const DrawList& items, const Camera& camera) { return impl_->renderIds(items, camera); }
 
 std::vector<IdCount> Renderer::countIds(const DrawList& items, const std::vector<IdCountView>& views) {
   return impl_->countIds(items, views);

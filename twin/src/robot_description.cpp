@@ -37,14 +37,9 @@ Pose jointMotion(const Joint& j, double value) {
   Pose X = Pose::Identity();
   switch (j.type) {
     case JointType::revolute:
-    case JointType::continuous:
-      X.linear() = Eigen::AngleAxisd(value, j.axis.normalized()).toRotationMatrix();
-      break;
-    case JointType::prismatic:
-      X.translation() = value * j.axis.normalized();
-      break;
-    default:
-      break;  // fixed, and floating/planar joints held at their origin
+    case JointType::continuous: X.linear() = Eigen::AngleAxisd(value, j.axis.normalized()).toRotationMatrix(); break;
+    case JointType::prismatic: X.translation() = value * j.axis.normalized(); break;
+    default: break;  // fixed, and floating/planar joints held at their origin
   }
   return X;
 }
@@ -64,8 +59,7 @@ double jointValue(const RobotDescription& robot, const Joint& j, const JointPosi
 
 }  // namespace
 
-std::map<std::string, Pose> linkPoses(const RobotDescription& robot, const JointPositions& q,
-                                      const Pose& X_W_root) {
+std::map<std::string, Pose> linkPoses(const RobotDescription& robot, const JointPositions& q, const Pose& X_W_root) {
   std::map<std::string, Pose> poses;
   poses.emplace(robot.root_link, X_W_root);
   // Children by parent link, so the walk is linear in the number of joints.

@@ -32,11 +32,10 @@ constexpr double kJointLimitSlack = 1e-9;
 constexpr double kMinStature = 0.5;  // m
 constexpr double kMaxStature = 2.5;  // m
 
-const std::set<std::string, std::less<>> kTasks = {
-    "make_accessible", "show", "give", "hide", "place", "pregrasp_rotate"};
+const std::set<std::string, std::less<>> kTasks = {"make_accessible", "show",           "give", "hide",
+                                                   "place",           "pregrasp_rotate"};
 // Tasks whose constraints are about one human.
-const std::set<std::string, std::less<>> kTasksWithAgent = {"make_accessible", "show", "give",
-                                                            "hide"};
+const std::set<std::string, std::less<>> kTasksWithAgent = {"make_accessible", "show", "give", "hide"};
 
 double positive(const Value& v) {
   const double x = v.asNumber();
@@ -86,15 +85,12 @@ Eigen::Vector3d hullCentroid(const ConvexHull& hull) {
 class ScenarioReader {
  public:
   ScenarioReader(std::string path, const AssetResolver& resolver)
-      : path_(std::move(path)),
-        dir_(std::filesystem::path(path_).parent_path().string()),
-        resolver_(resolver) {}
+      : path_(std::move(path)), dir_(std::filesystem::path(path_).parent_path().string()), resolver_(resolver) {}
 
   Scenario read() {
     const Value root = yaml::loadFile(path_);
     if (root.isNull()) throw InputError(path_, 0, "", "the scenario file is empty");
-    const MapReader top(root, {"name", "seed", "robot", "humans", "supports", "objects", "sequence",
-                               "expectations"});
+    const MapReader top(root, {"name", "seed", "robot", "humans", "supports", "objects", "sequence", "expectations"});
     Scenario s;
     s.source_path = path_;
     s.name = top.required("name").asName();
@@ -124,8 +120,8 @@ class ScenarioReader {
     if (auto found = resolver_.resolve(uri, dir_)) return *found;
     std::string searched = dir_.empty() ? std::string(".") : dir_;
     for (const auto& d : resolver_.searchDirs()) searched += ", " + d;
-    v.fail(std::string("cannot find the ") + what + " \"" + uri + "\" (searched " + searched +
-           "; add a directory to " + AssetResolver::kEnvVar + ")");
+    v.fail(std::string("cannot find the ") + what + " \"" + uri + "\" (searched " + searched + "; add a directory to " +
+           AssetResolver::kEnvVar + ")");
   }
 
   // Loads (once per path and scale) a mesh with `scale` applied to its vertices.
@@ -135,9 +131,7 @@ class ScenarioReader {
     TriangleMesh m;
     try {
       m = loadMesh(path);
-    } catch (const InputError& e) {
-      v.fail(std::string("cannot load the mesh: ") + e.what());
-    }
+    } catch (const InputError& e) { v.fail(std::string("cannot load the mesh: ") + e.what()); }
     for (auto& p : m.vertices) p = p.cwiseProduct(scale);
     auto ptr = std::make_shared<const TriangleMesh>(std::move(m));
     meshes_.emplace(key, ptr);
@@ -167,9 +161,7 @@ class ScenarioReader {
     r.urdf_path = resolveAsset(urdf, "URDF");
     try {
       r.description = std::make_shared<const RobotDescription>(loadUrdf(r.urdf_path, resolver_));
-    } catch (const InputError& e) {
-      urdf.fail(std::string("cannot load the URDF: ") + e.what());
-    }
+    } catch (const InputError& e) { urdf.fail(std::string("cannot load the URDF: ") + e.what()); }
     const RobotDescription& d = *r.description;
     if (auto b = map.optional("base")) r.base_pose = b->asPose();
     if (auto j = map.optional("joints")) r.initial_joints = joints(*j, d);
@@ -183,16 +175,14 @@ class ScenarioReader {
     for (const auto& [name, value] : yaml::mapEntries(v)) {
       const Joint* j = d.findJoint(name);
       if (j == nullptr) value.fail("no joint \"" + name + "\" in the URDF");
-      if (!j->movable())
-        value.fail("joint \"" + name + "\" is not revolute, continuous or prismatic");
-      if (j->mimic)
-        value.fail("joint \"" + name + "\" mimics \"" + j->mimic->joint + "\"; set that joint");
+      if (!j->movable()) value.fail("joint \"" + name + "\" is not revolute, continuous or prismatic");
+      if (j->mimic) value.fail("joint \"" + name + "\" mimics \"" + j->mimic->joint + "\"; set that joint");
       // Revolute values are angles (rad or "Ndeg"); prismatic ones are metres.
       const double x = j->type == JointType::prismatic ? value.asNumber() : value.asAngle();
       if (j->type != JointType::continuous &&
           (x < j->limits.lower - kJointLimitSlack || x > j->limits.upper + kJointLimitSlack)) {
-        value.fail("value " + formatNumber(x) + " is outside the URDF limits [" +
-                   formatNumber(j->limits.lower) + ", " + formatNumber(j->limits.upper) + "]");
+        value.fail("value " + formatNumber(x) + " is outside the URDF limits [" + formatNumber(j->limits.lower) + ", " +
+                   formatNumber(j->limits.upper) + "]");
       }
       q[name] = x;
     }
@@ -206,8 +196,7 @@ class ScenarioReader {
     return *l;
   }
 
-  static bool isAncestorOrSelf(const RobotDescription& d, const std::string& ancestor,
-                               std::string link) {
+  static bool isAncestorOrSelf(const RobotDescription& d, const std::string& ancestor, std::string link) {
     for (std::size_t depth = 0; depth <= d.joints.size(); ++depth) {
       if (link == ancestor) return true;
       const Joint* j = d.parentJoint(link);
@@ -223,8 +212,7 @@ class ScenarioReader {
     const Value tip = map.required("tip_link");
     r.arm_tip_link = link(tip, d).name;
     if (!isAncestorOrSelf(d, r.arm_base_link, r.arm_tip_link)) {
-      tip.fail("link \"" + r.arm_tip_link + "\" is not below base_link \"" + r.arm_base_link +
-               "\" in the URDF");
+      tip.fail("link \"" + r.arm_tip_link + "\" is not below base_link \"" + r.arm_base_link + "\" in the URDF");
     }
     if (auto t = map.optional("tool")) r.tool_offset = t->asPose();
   }
@@ -237,8 +225,7 @@ class ScenarioReader {
         const std::string name = item.asName();
         const Joint* j = d.findJoint(name);
         if (j == nullptr) item.fail("no joint \"" + name + "\" in the URDF");
-        if (j->type != JointType::prismatic)
-          item.fail("finger joint \"" + name + "\" is not prismatic");
+        if (j->type != JointType::prismatic) item.fail("finger joint \"" + name + "\" is not prismatic");
         g.finger_joints.push_back(name);
       }
     }
@@ -265,13 +252,11 @@ class ScenarioReader {
     }
     if (auto s = map.optional("stature")) {
       h.stature = s->asNumber();
-      if (h.stature < kMinStature || h.stature > kMaxStature)
-        s->fail("expected a stature in [0.5, 2.5] m");
+      if (h.stature < kMinStature || h.stature > kMaxStature) s->fail("expected a stature in [0.5, 2.5] m");
     }
     if (auto e = map.optional("eye_pitch")) {
       h.eye_pitch = e->asAngle();
-      if (std::abs(h.eye_pitch) > std::numbers::pi / 2 + 1e-12)
-        e->fail("expected |eye_pitch| <= 90deg");
+      if (std::abs(h.eye_pitch) > std::numbers::pi / 2 + 1e-12) e->fail("expected |eye_pitch| <= 90deg");
     }
     if (auto c = map.optional("color")) h.rgba = c->asRgba();
     return h;
@@ -284,8 +269,7 @@ class ScenarioReader {
     const auto box = map.optional("box");
     const auto mesh_key = map.optional("mesh");
     if (box && mesh_key) mesh_key->fail("give either box or mesh, not both");
-    if (!box && !mesh_key)
-      throw InputError(path_, v.line(), v.path() + ".box", "missing required key (box or mesh)");
+    if (!box && !mesh_key) throw InputError(path_, v.line(), v.path() + ".box", "missing required key (box or mesh)");
     if (box) {
       if (map.has("scale")) map.optional("scale")->fail("scale applies to a mesh, not a box");
       s.geometry.shape.kind = Shape::Kind::box;
@@ -300,8 +284,7 @@ class ScenarioReader {
   }
 
   ObjectSpec object(const Value& v) {
-    const MapReader map(v,
-                        {"name", "mesh", "scale", "mass", "com", "front", "top", "pose", "color"});
+    const MapReader map(v, {"name", "mesh", "scale", "mass", "com", "front", "top", "pose", "color"});
     ObjectSpec o;
     o.name = uniqueName(map.required("name"));
     const Value mesh_key = map.required("mesh");
@@ -337,12 +320,10 @@ class ScenarioReader {
   // Which kinds of scene body a reference may name.
   enum Kinds : unsigned { kObject = 1u, kSupport = 2u, kHuman = 4u };
 
-  static std::string sceneName(const Value& v, const Scene& scene, unsigned kinds,
-                               const char* expected) {
+  static std::string sceneName(const Value& v, const Scene& scene, unsigned kinds, const char* expected) {
     const std::string name = v.asName();
     const bool found = ((kinds & kObject) && scene.findObject(name)) ||
-                       ((kinds & kSupport) && scene.findSupport(name)) ||
-                       ((kinds & kHuman) && scene.findHuman(name));
+                       ((kinds & kSupport) && scene.findSupport(name)) || ((kinds & kHuman) && scene.findHuman(name));
     if (!found) v.fail("unknown " + std::string(expected) + " \"" + name + "\"");
     return name;
   }
@@ -372,8 +353,8 @@ class ScenarioReader {
     if (retry) {
       const double n = retry->asNumber();
       if (!(n >= 1 && n <= kMaxRetries) || n != std::floor(n)) {
-        retry->fail("expected a whole number of retries in [1, " + std::to_string(kMaxRetries) +
-                    "], got " + formatNumber(n));
+        retry->fail("expected a whole number of retries in [1, " + std::to_string(kMaxRetries) + "], got " +
+                    formatNumber(n));
       }
       s.on_failure = FailurePolicy::retry;
       s.retries = static_cast<int>(n);
@@ -391,9 +372,7 @@ class ScenarioReader {
     s.line = v.line();
     const Value task = map.required("task");
     s.task = task.asName();
-    if (!kTasks.contains(s.task)) {
-      task.fail("unknown task \"" + s.task + "\"; expected one of: " + joined(kTasks));
-    }
+    if (!kTasks.contains(s.task)) { task.fail("unknown task \"" + s.task + "\"; expected one of: " + joined(kTasks)); }
     s.object = sceneName(map.required("object"), scene, kObject, "object");
     const auto agent = map.optional("agent");
     if (kTasksWithAgent.contains(s.task) && !agent) {
@@ -403,8 +382,7 @@ class ScenarioReader {
     if (agent) s.agent = sceneName(*agent, scene, kHuman, "human");
     const auto support = map.optional("support");
     if (s.task == "place" && !support) {
-      throw InputError(v.file(), v.line(), v.path() + ".support",
-                       "missing required key (task place needs a support)");
+      throw InputError(v.file(), v.line(), v.path() + ".support", "missing required key (task place needs a support)");
     }
     if (support && s.task != "place") support->fail("only the place task takes a support");
     if (support) {
@@ -423,9 +401,7 @@ class ScenarioReader {
 
   // pregrasp: {auto: BOOL, min_payload_margin_kg: KG} on a transport step.
   static PregraspInsertion pregraspInsertion(const Value& v, const std::string& task) {
-    if (task != "make_accessible") {
-      v.fail("only a transport step (make_accessible) takes pregrasp, not " + task);
-    }
+    if (task != "make_accessible") { v.fail("only a transport step (make_accessible) takes pregrasp, not " + task); }
     const MapReader map(v, {"auto", "min_payload_margin_kg"});
     PregraspInsertion p;
     p.line = v.line();
@@ -446,29 +422,39 @@ class ScenarioReader {
     Expectations e;
     if (auto s = map.optional("success")) e.success = s->asBool();
     if (auto objs = map.optional("objects")) {
-      for (const auto& item : objs->asSequence(true))
-        e.objects.push_back(objectExpectation(item, scene));
+      for (const auto& item : objs->asSequence(true)) e.objects.push_back(objectExpectation(item, scene));
     }
     return e;
   }
 
   static ObjectExpectation objectExpectation(const Value& v, const Scene& scene) {
-    const MapReader map(
-        v, {"object", "on_support", "reachable_by", "min_clearance", "max_settle_motion", "max_turn_error",
-            "max_pivot_motion", "max_tilt", "faces_eye", "max_front_angle", "max_top_angle",
-            "min_visible_fraction", "hidden_from", "max_visible_fraction", "hidden_effort", "max_top_tilt",
-            "min_top_tilt", "held", "min_grasp_offset", "max_grasp_offset"});
+    const MapReader map(v, {"object",
+                            "on_support",
+                            "reachable_by",
+                            "min_clearance",
+                            "max_settle_motion",
+                            "max_turn_error",
+                            "max_pivot_motion",
+                            "max_tilt",
+                            "faces_eye",
+                            "max_front_angle",
+                            "max_top_angle",
+                            "min_visible_fraction",
+                            "hidden_from",
+                            "max_visible_fraction",
+                            "hidden_effort",
+                            "max_top_tilt",
+                            "min_top_tilt",
+                            "held",
+                            "min_grasp_offset",
+                            "max_grasp_offset"});
     ObjectExpectation e;
     e.object = sceneName(map.required("object"), scene, kObject, "object");
     if (auto s = map.optional("on_support")) {
-      e.on_support = s->asName() == "any"
-                         ? "any"
-                         : sceneName(*s, scene, kObject | kSupport, "support or object");
+      e.on_support = s->asName() == "any" ? "any" : sceneName(*s, scene, kObject | kSupport, "support or object");
       if (e.on_support == e.object) s->fail("an object cannot rest on itself");
     }
-    if (auto r = map.optional("reachable_by")) {
-      e.reachable_by = sceneName(*r, scene, kHuman, "human");
-    }
+    if (auto r = map.optional("reachable_by")) { e.reachable_by = sceneName(*r, scene, kHuman, "human"); }
     if (auto c = map.optional("min_clearance")) e.min_clearance = nonNegative(*c);
     if (auto m = map.optional("max_settle_motion")) e.max_settle_motion = nonNegative(*m);
     if (auto t = map.optional("max_turn_error")) e.max_turn_error = angleInRange(*t);

@@ -37,11 +37,9 @@ std::string readFile(const std::string& path) {
 }
 
 void indexMeshes(const TiXmlElement& element, XmlIndex& index) {
-  for (const TiXmlElement* e = element.FirstChildElement(); e != nullptr;
-       e = e->NextSiblingElement()) {
+  for (const TiXmlElement* e = element.FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
     if (e->ValueStr() == "mesh") {
-      if (const char* filename = e->Attribute("filename"))
-        index.mesh_line.emplace(filename, e->Row());
+      if (const char* filename = e->Attribute("filename")) index.mesh_line.emplace(filename, e->Row());
     }
     indexMeshes(*e, index);
   }
@@ -50,14 +48,11 @@ void indexMeshes(const TiXmlElement& element, XmlIndex& index) {
 XmlIndex indexXml(const std::string& path, const std::string& xml) {
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
-  if (doc.Error()) {
-    throw InputError(path, doc.ErrorRow(), "", std::string("malformed XML: ") + doc.ErrorDesc());
-  }
+  if (doc.Error()) { throw InputError(path, doc.ErrorRow(), "", std::string("malformed XML: ") + doc.ErrorDesc()); }
   const TiXmlElement* robot = doc.FirstChildElement("robot");
   if (robot == nullptr) throw InputError(path, 0, "", "not a URDF: no <robot> element");
   XmlIndex index;
-  for (const TiXmlElement* e = robot->FirstChildElement(); e != nullptr;
-       e = e->NextSiblingElement()) {
+  for (const TiXmlElement* e = robot->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
     const char* name = e->Attribute("name");
     if (name == nullptr) continue;  // urdfdom reports it
     if (e->ValueStr() == "link") index.link_order.emplace_back(name);
@@ -133,8 +128,7 @@ class GeometryBuilder {
       for (const auto& d : resolver_.searchDirs()) searched += ", " + d;
       throw InputError(urdf_path_, line, uri,
                        "cannot find the mesh of link '" + link + "' (searched " + searched +
-                           " and their package folders; add a directory to " +
-                           AssetResolver::kEnvVar + ")");
+                           " and their package folders; add a directory to " + AssetResolver::kEnvVar + ")");
     }
     if (auto cached = cache_.find(*resolved); cached != cache_.end()) return cached->second;
     try {
@@ -142,8 +136,7 @@ class GeometryBuilder {
       cache_.emplace(*resolved, loaded);
       return loaded;
     } catch (const InputError& e) {
-      throw InputError(urdf_path_, line, uri,
-                       "cannot load the mesh of link '" + link + "': " + e.what());
+      throw InputError(urdf_path_, line, uri, "cannot load the mesh of link '" + link + "': " + e.what());
     }
   }
 
@@ -198,18 +191,12 @@ Link toLink(const urdf::Link& l, GeometryBuilder& geometry) {
 
 JointType toJointType(int type) {
   switch (type) {
-    case urdf::Joint::REVOLUTE:
-      return JointType::revolute;
-    case urdf::Joint::CONTINUOUS:
-      return JointType::continuous;
-    case urdf::Joint::PRISMATIC:
-      return JointType::prismatic;
-    case urdf::Joint::FLOATING:
-      return JointType::floating;
-    case urdf::Joint::PLANAR:
-      return JointType::planar;
-    default:
-      return JointType::fixed;
+    case urdf::Joint::REVOLUTE: return JointType::revolute;
+    case urdf::Joint::CONTINUOUS: return JointType::continuous;
+    case urdf::Joint::PRISMATIC: return JointType::prismatic;
+    case urdf::Joint::FLOATING: return JointType::floating;
+    case urdf::Joint::PLANAR: return JointType::planar;
+    default: return JointType::fixed;
   }
 }
 
@@ -225,9 +212,7 @@ Joint toJoint(const urdf::Joint& j, const std::string& urdf_path) {
     if (axis.norm() < 1e-9) throw InputError(urdf_path, 0, j.name, "joint axis is zero");
     out.axis = axis.normalized();
   }
-  if (j.limits) {
-    out.limits = {j.limits->lower, j.limits->upper, j.limits->velocity, j.limits->effort};
-  }
+  if (j.limits) { out.limits = {j.limits->lower, j.limits->upper, j.limits->velocity, j.limits->effort}; }
   if (out.type == JointType::continuous) {
     // No position limits: one turn either way covers every configuration.
     out.limits.lower = -std::numbers::pi;
@@ -246,9 +231,7 @@ RobotDescription loadUrdf(const std::string& path, const AssetResolver& resolver
   urdf::ModelInterfaceSharedPtr model;
   try {
     model = urdf::parseURDF(xml);
-  } catch (const std::exception& e) {
-    throw InputError(path, 0, "", std::string("invalid URDF: ") + e.what());
-  }
+  } catch (const std::exception& e) { throw InputError(path, 0, "", std::string("invalid URDF: ") + e.what()); }
   if (!model || !model->getRoot()) {
     // urdfdom prints the reason through console_bridge; it returns no text.
     throw InputError(path, 0, "", "invalid URDF (urdfdom rejected it; its reason is logged above)");

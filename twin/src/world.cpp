@@ -24,8 +24,7 @@ struct ContactCollector : btCollisionWorld::ContactResultCallback {
   const std::set<int>& skip;
   std::vector<Contact> contacts;
 
-  ContactCollector(const World::Impl& i, int s, double m, const std::set<std::string>& ig,
-                   const std::set<int>& sk)
+  ContactCollector(const World::Impl& i, int s, double m, const std::set<std::string>& ig, const std::set<int>& sk)
       : impl(i), self(s), margin(m), ignore(ig), skip(sk) {
     m_closestDistanceThreshold = std::max(0.0, margin);
   }
@@ -64,9 +63,7 @@ struct ContactCollector : btCollisionWorld::ContactResultCallback {
 
 struct PairDistance : btCollisionWorld::ContactResultCallback {
   double best;
-  explicit PairDistance(double max_distance) : best(max_distance) {
-    m_closestDistanceThreshold = max_distance;
-  }
+  explicit PairDistance(double max_distance) : best(max_distance) { m_closestDistanceThreshold = max_distance; }
   btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper*, int, int,
                            const btCollisionObjectWrapper*, int, int) override {
     best = std::min<double>(best, cp.getDistance());
@@ -104,7 +101,8 @@ void World::Impl::updateRobotBodies() {
     if (lb.body >= 0) placeBody(lb.body, link_poses.at(lb.link));
   }
   // A physically held object is moved by the dynamics, never placed.
-  if (held && !physical_hold) placeBody(object_bodies[static_cast<std::size_t>(*held)], link_poses.at(held_link) * X_link_held);
+  if (held && !physical_hold)
+    placeBody(object_bodies[static_cast<std::size_t>(*held)], link_poses.at(held_link) * X_link_held);
 }
 
 int World::Impl::objectIndex(const std::string& name) const {
@@ -159,7 +157,8 @@ std::vector<Contact> World::Impl::contactsOf(int body, double margin, const std:
 
 void World::Impl::setHeldKinematic(int object_index, bool kinematic) {
   ++state_version;
-  auto* rb = btRigidBody::upcast(bodies[static_cast<std::size_t>(object_bodies[static_cast<std::size_t>(object_index)])].object);
+  auto* rb = btRigidBody::upcast(
+      bodies[static_cast<std::size_t>(object_bodies[static_cast<std::size_t>(object_index)])].object);
   const ObjectSpec& obj = scene.objects[static_cast<std::size_t>(object_index)];
   world->removeRigidBody(rb);
   if (kinematic) {
@@ -284,7 +283,8 @@ std::vector<Contact> World::robotContacts(double margin, const std::set<std::str
     const RobotDescription& robot = *m.scene.robot.description;
     std::string gripper_root = m.held_link;
     if (!m.scene.robot.gripper.finger_joints.empty()) {
-      if (const Joint* fj = robot.findJoint(m.scene.robot.gripper.finger_joints.front())) gripper_root = fj->parent_link;
+      if (const Joint* fj = robot.findJoint(m.scene.robot.gripper.finger_joints.front()))
+        gripper_root = fj->parent_link;
     }
     for (const auto& lb : m.links) {
       if (lb.body < 0) continue;

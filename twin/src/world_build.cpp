@@ -18,7 +18,7 @@ namespace {
 constexpr double kShapeMargin = 0.001;  // m
 // An upward face counts as a usable top when its normal is within this of +z.
 constexpr double kTopNormalMinZ = 0.996;  // cos(5°)
-constexpr float kFloorHalfSize = 10.0f;    // m
+constexpr float kFloorHalfSize = 10.0f;   // m
 
 std::vector<Eigen::Vector3d> scaledVertices(const Shape& s) {
   std::vector<Eigen::Vector3d> pts;
@@ -48,8 +48,7 @@ World::Impl::Impl(const Scene& s, const WorldOptions& o) : scene(s), options(o) 
   dispatcher = std::make_unique<btCollisionDispatcher>(config.get());
   broadphase = std::make_unique<btDbvtBroadphase>();
   solver = std::make_unique<btSequentialImpulseConstraintSolver>();
-  world = std::make_unique<btDiscreteDynamicsWorld>(dispatcher.get(), broadphase.get(), solver.get(),
-                                                    config.get());
+  world = std::make_unique<btDiscreteDynamicsWorld>(dispatcher.get(), broadphase.get(), solver.get(), config.get());
   world->setGravity(btVector3(0, 0, -options.gravity));
   buildFloor();
   buildSupports();
@@ -69,8 +68,8 @@ World::Impl::~Impl() {
   }
 }
 
-int World::Impl::addBody(std::string name, BodyKind kind, int index, btCollisionShape* shape,
-                         const Pose& X_body_shape, double mass, const Eigen::Vector3d& inertia_diag) {
+int World::Impl::addBody(std::string name, BodyKind kind, int index, btCollisionShape* shape, const Pose& X_body_shape,
+                         double mass, const Eigen::Vector3d& inertia_diag) {
   std::unique_ptr<btCollisionObject> obj;
   if (kind == BodyKind::object) {
     btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, shape, detail::toBt(inertia_diag));
@@ -110,15 +109,11 @@ btCollisionShape* World::Impl::makeShape(const Geometry& g) {
   const Shape& s = g.shape;
   std::unique_ptr<btCollisionShape> shape;
   switch (s.kind) {
-    case Shape::Kind::box:
-      shape = std::make_unique<btBoxShape>(detail::toBt(0.5 * s.box_size));
-      break;
+    case Shape::Kind::box: shape = std::make_unique<btBoxShape>(detail::toBt(0.5 * s.box_size)); break;
     case Shape::Kind::cylinder:
       shape = std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, 0.5 * s.length));
       break;
-    case Shape::Kind::sphere:
-      shape = std::make_unique<btSphereShape>(s.radius);
-      break;
+    case Shape::Kind::sphere: shape = std::make_unique<btSphereShape>(s.radius); break;
     case Shape::Kind::mesh: {
       auto hull = std::make_unique<btConvexHullShape>();
       for (const auto& v : scaledVertices(s)) hull->addPoint(detail::toBt(v), false);
@@ -159,13 +154,13 @@ void World::Impl::buildSupports() {
   for (std::size_t i = 0; i < scene.supports.size(); ++i) {
     const SupportSpec& sup = scene.supports[i];
     btCollisionShape* shape = makeCompound({sup.geometry});
-    const int body = addBody(supportBody(sup.name), BodyKind::support, static_cast<int>(i), shape,
-                             Pose::Identity(), 0.0, Eigen::Vector3d::Zero());
+    const int body = addBody(supportBody(sup.name), BodyKind::support, static_cast<int>(i), shape, Pose::Identity(),
+                             0.0, Eigen::Vector3d::Zero());
     placeBody(body, sup.pose);
     support_bodies.push_back(body);
 
-    const DrawItem item = drawItemFor(sup.geometry, sup.pose * sup.geometry.origin, supportDrawId(i),
-                                      supportBody(sup.name));
+    const DrawItem item =
+        drawItemFor(sup.geometry, sup.pose * sup.geometry.origin, supportDrawId(i), supportBody(sup.name));
     support_visuals.push_back(item);
 
     // Usable tops: upward faces of the support's hull, in world coordinates.
@@ -185,9 +180,7 @@ void World::Impl::buildSupports() {
 void World::Impl::buildObjects() {
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const ObjectSpec& obj = scene.objects[i];
-    if (!obj.mesh || obj.mesh->empty()) {
-      throw std::invalid_argument("World: object '" + obj.name + "' has no mesh");
-    }
+    if (!obj.mesh || obj.mesh->empty()) { throw std::invalid_argument("World: object '" + obj.name + "' has no mesh"); }
     const ConvexHull hull = computeConvexHull(obj.mesh->vertices);
     // The Bullet body frame is at the centre of mass; the hull sits at −com in it.
     auto shape = std::make_unique<btConvexHullShape>();
@@ -200,8 +193,8 @@ void World::Impl::buildObjects() {
     shapes.push_back(std::move(shape));
     Pose X_object_com = Pose::Identity();
     X_object_com.translation() = obj.com;
-    const int body = addBody(objectBody(obj.name), BodyKind::object, static_cast<int>(i), raw,
-                             X_object_com, obj.mass, detail::fromBt(inertia));
+    const int body = addBody(objectBody(obj.name), BodyKind::object, static_cast<int>(i), raw, X_object_com, obj.mass,
+                             detail::fromBt(inertia));
     placeBody(body, obj.pose);
     object_bodies.push_back(body);
     object_hull_points.push_back(hull.vertices);
@@ -235,8 +228,8 @@ void World::Impl::buildRobot() {
     RobotLinkBody lb;
     lb.link = link.name;
     if (!link.collisions.empty()) {
-      lb.body = addBody(robotBody(link.name), BodyKind::robot_link, static_cast<int>(i),
-                        makeCompound(link.collisions), Pose::Identity(), 0.0, Eigen::Vector3d::Zero());
+      lb.body = addBody(robotBody(link.name), BodyKind::robot_link, static_cast<int>(i), makeCompound(link.collisions),
+                        Pose::Identity(), 0.0, Eigen::Vector3d::Zero());
       link_body[link.name] = lb.body;
     }
     const std::vector<Geometry>& visuals = link.visuals.empty() ? link.collisions : link.visuals;

@@ -20,14 +20,14 @@ enum class BodyKind { robot_link, support, object, human, floor };
 struct BodyRecord {
   std::string name;  // "robot/<link>", ...
   BodyKind kind{BodyKind::support};
-  int index{-1};     // into scene.objects / supports / humans / robot links
-  btCollisionObject* object{nullptr};  // owned by Impl::collision_objects
-  Pose X_body_shape{Pose::Identity()}; // Bullet body frame → our frame offset (objects: COM)
+  int index{-1};                        // into scene.objects / supports / humans / robot links
+  btCollisionObject* object{nullptr};   // owned by Impl::collision_objects
+  Pose X_body_shape{Pose::Identity()};  // Bullet body frame → our frame offset (objects: COM)
 };
 
 struct RobotLinkBody {
   std::string link;
-  int body{-1};  // index into Impl::bodies, -1 when the link has no collision geometry
+  int body{-1};                   // index into Impl::bodies, -1 when the link has no collision geometry
   std::vector<DrawItem> visuals;  // X_W_item holds X_link_visual until drawn
 };
 
@@ -47,10 +47,10 @@ struct World::Impl {
 
   // Robot state.
   JointPositions q;
-  std::map<std::string, Pose> link_poses;  // X_W_link
-  std::vector<RobotLinkBody> links;        // one per URDF link, in URDF order
+  std::map<std::string, Pose> link_poses;            // X_W_link
+  std::vector<RobotLinkBody> links;                  // one per URDF link, in URDF order
   std::set<std::pair<int, int>> allowed_self_pairs;  // body indices, (low, high)
-  std::set<int> mounted_links;             // bodies never checked against the world
+  std::set<int> mounted_links;                       // bodies never checked against the world
 
   // Objects, supports, humans: body index per scene index.
   std::vector<int> object_bodies;
@@ -71,7 +71,7 @@ struct World::Impl {
   struct PhysicalHold {
     PhysicalHoldOptions options;
     Eigen::Vector3d top_start{Eigen::Vector3d::UnitZ()};  // world: the object's top vector at the start
-    Pose X_W_target_prev{Pose::Identity()};                // the grasp target after the previous call
+    Pose X_W_target_prev{Pose::Identity()};               // the grasp target after the previous call
     PhysicalHoldState state;
   };
   std::optional<PhysicalHold> physical_hold;
@@ -84,8 +84,8 @@ struct World::Impl {
   ~Impl();
 
   // construction (world_build.cpp)
-  int addBody(std::string name, BodyKind kind, int index, btCollisionShape* shape,
-              const Pose& X_body_shape, double mass, const Eigen::Vector3d& inertia_diag);
+  int addBody(std::string name, BodyKind kind, int index, btCollisionShape* shape, const Pose& X_body_shape,
+              double mass, const Eigen::Vector3d& inertia_diag);
   btCollisionShape* makeShape(const Geometry& g);
   btCollisionShape* makeCompound(const std::vector<Geometry>& parts);
   void buildRobot();
@@ -102,8 +102,7 @@ struct World::Impl {
   [[nodiscard]] int humanIndex(const std::string& name) const;
   [[nodiscard]] int bodyIndex(const std::string& name) const;
   [[nodiscard]] bool pairAllowed(int a, int b) const;
-  [[nodiscard]] std::vector<Contact> contactsOf(int body, double margin,
-                                                const std::set<std::string>& ignore,
+  [[nodiscard]] std::vector<Contact> contactsOf(int body, double margin, const std::set<std::string>& ignore,
                                                 const std::set<int>& skip_bodies) const;
   void setHeldKinematic(int object_index, bool kinematic);
 };

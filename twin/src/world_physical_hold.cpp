@@ -53,7 +53,8 @@ void World::beginPhysicalHold(const PhysicalHoldOptions& options) {
   hold.top_start = objectPose(obj.name).linear() * obj.top;
   hold.X_W_target_prev = m.link_poses.at(m.held_link) * m.X_link_held;
   m.setHeldKinematic(i, false);
-  auto* rb = btRigidBody::upcast(m.bodies[static_cast<std::size_t>(m.object_bodies[static_cast<std::size_t>(i)])].object);
+  auto* rb =
+      btRigidBody::upcast(m.bodies[static_cast<std::size_t>(m.object_bodies[static_cast<std::size_t>(i)])].object);
   // The fingers hold it: the dynamics never push it against the robot.
   for (const auto& lb : m.links) {
     if (lb.body >= 0) rb->setIgnoreCollisionCheck(m.bodies[static_cast<std::size_t>(lb.body)].object, true);
@@ -119,7 +120,8 @@ PhysicalHoldState World::stepPhysicalHold(double duration) {
   st.tilt = std::acos(std::clamp(top.dot(hold.top_start), -1.0, 1.0));
   if (st.failure.empty()) {
     if (st.tilt > o.tip_angle) {
-      st.failure = "tip-over: '" + obj.name + "' tilted " + fixed(st.tilt, 3) + " rad > " + fixed(o.tip_angle, 3) + " rad";
+      st.failure =
+          "tip-over: '" + obj.name + "' tilted " + fixed(st.tilt, 3) + " rad > " + fixed(o.tip_angle, 3) + " rad";
     } else if (st.offset > o.slip_distance) {
       st.failure = "slip: '" + obj.name + "' moved " + fixed(st.offset, 4) + " m in the grasp > " +
                    fixed(o.slip_distance, 4) + " m";
@@ -135,13 +137,15 @@ void World::endPhysicalHold() {
   Impl& m = *impl_;
   if (!m.physical_hold) return;
   const int i = *m.held;
-  auto* rb = btRigidBody::upcast(m.bodies[static_cast<std::size_t>(m.object_bodies[static_cast<std::size_t>(i)])].object);
+  auto* rb =
+      btRigidBody::upcast(m.bodies[static_cast<std::size_t>(m.object_bodies[static_cast<std::size_t>(i)])].object);
   for (const auto& lb : m.links) {
     if (lb.body >= 0) rb->setIgnoreCollisionCheck(m.bodies[static_cast<std::size_t>(lb.body)].object, false);
   }
   m.physical_hold.reset();
   // Held rigidly again where it is now: a slip in the grasp is kept.
-  m.X_link_held = m.link_poses.at(m.held_link).inverse() * objectPose(m.scene.objects[static_cast<std::size_t>(i)].name);
+  m.X_link_held =
+      m.link_poses.at(m.held_link).inverse() * objectPose(m.scene.objects[static_cast<std::size_t>(i)].name);
   m.setHeldKinematic(i, true);
 }
 

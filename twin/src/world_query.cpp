@@ -39,8 +39,8 @@ struct Part {
 /// A body seen by the query: its parts and, for moving bodies, where its
 /// Bullet frame sits on a robot link.
 struct QueryBody {
-  int body{-1};       ///< World::Impl::bodies index
-  int link{-1};       ///< index into links of the link it rides on; -1 = static
+  int body{-1};                                         ///< World::Impl::bodies index
+  int link{-1};                                         ///< index into links of the link it rides on; -1 = static
   btTransform X_link_body{btTransform::getIdentity()};  ///< moving bodies: Bullet frame in the link frame
   std::vector<Part> parts;
   btVector3 lo{0, 0, 0}, hi{0, 0, 0};  ///< union of the parts' boxes
@@ -168,14 +168,14 @@ struct RobotCollisionQuery::Impl {
   std::vector<std::string> link_names;  ///< URDF order
   std::vector<TreeJoint> tree;          ///< topological order
   int root{0};
-  std::vector<Pose> X_W_link;           ///< scratch, per link
+  std::vector<Pose> X_W_link;  ///< scratch, per link
 
   // Bodies and pairs (rebuilt when the world's state changes).
-  std::vector<QueryBody> bodies;        ///< robot links first, then the held object, then static bodies
-  std::size_t robot_count{0};           ///< moving bodies: robot links (+ held object)
+  std::vector<QueryBody> bodies;                 ///< robot links first, then the held object, then static bodies
+  std::size_t robot_count{0};                    ///< moving bodies: robot links (+ held object)
   std::vector<std::pair<int, int>> pairs;        ///< into bodies
   std::vector<std::pair<int, int>> robot_pairs;  ///< robot-link pairs World checks, for allSelfContacts
-  std::vector<int> link_of_robot_body;  ///< bodies[i] (i < robot link count) → link index
+  std::vector<int> link_of_robot_body;           ///< bodies[i] (i < robot link count) → link index
   /// Conservative small hulls standing in for the held object's large ones.
   std::vector<std::unique_ptr<btConvexHullShape>> held_proxies;
 
@@ -272,11 +272,8 @@ struct RobotCollisionQuery::Impl {
         case JointType::continuous:
           X.linear() = X.linear() * Eigen::AngleAxisd(value, t.axis).toRotationMatrix();
           break;
-        case JointType::prismatic:
-          X.translation() += X.linear() * (value * t.axis);
-          break;
-        default:
-          break;
+        case JointType::prismatic: X.translation() += X.linear() * (value * t.axis); break;
+        default: break;
       }
       X_W_link[static_cast<std::size_t>(t.child)] = X;
     }
@@ -356,7 +353,9 @@ struct RobotCollisionQuery::Impl {
     // Everything else is static for the query.
     for (std::size_t b = 0; b < world.bodies.size(); ++b) {
       const BodyRecord& rec = world.bodies[b];
-      if (rec.kind == BodyKind::robot_link || static_cast<int>(b) == (held >= 0 ? bodies[static_cast<std::size_t>(held)].body : -1)) continue;
+      if (rec.kind == BodyKind::robot_link ||
+          static_cast<int>(b) == (held >= 0 ? bodies[static_cast<std::size_t>(held)].body : -1))
+        continue;
       if (ignored(static_cast<int>(b))) continue;
       QueryBody qb;
       qb.body = static_cast<int>(b);
@@ -372,7 +371,8 @@ struct RobotCollisionQuery::Impl {
       const int lb = linkIndex(b);
       for (int i = 0; i < link_count; ++i) {
         for (int k = 0; k < link_count; ++k) {
-          if (link_of_robot_body[static_cast<std::size_t>(i)] == la && link_of_robot_body[static_cast<std::size_t>(k)] == lb) {
+          if (link_of_robot_body[static_cast<std::size_t>(i)] == la &&
+              link_of_robot_body[static_cast<std::size_t>(k)] == lb) {
             skipped.emplace(std::min(i, k), std::max(i, k));
           }
         }
@@ -464,7 +464,9 @@ struct RobotCollisionQuery::Impl {
     return false;
   }
 
-  std::string name(int i) const { return world.bodies[static_cast<std::size_t>(bodies[static_cast<std::size_t>(i)].body)].name; }
+  std::string name(int i) const {
+    return world.bodies[static_cast<std::size_t>(bodies[static_cast<std::size_t>(i)].body)].name;
+  }
 };
 
 RobotCollisionQuery::RobotCollisionQuery(const World& world, RobotCollisionQuerySpec spec)

@@ -67,8 +67,7 @@ std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
 // Extrinsic roll (x), pitch (y), yaw (z), as URDF: R = Rz(yaw) Ry(pitch) Rx(roll).
 Eigen::Quaterniond fromRpy(double roll, double pitch, double yaw) {
-  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-         Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
          Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX());
 }
 
@@ -82,9 +81,7 @@ int Value::line() const {
   return zero_based < 0 ? 0 : zero_based + 1;
 }
 
-void Value::fail(const std::string& message) const {
-  throw InputError(*file_, line(), path_, message);
-}
+void Value::fail(const std::string& message) const { throw InputError(*file_, line(), path_, message); }
 
 bool Value::isQuotedString() const {
   // yaml-cpp tags quoted (non-plain) scalars "!" and plain ones "?".
@@ -112,14 +109,10 @@ double Value::asNumber() const {
   if (isQuotedString()) fail("expected a number, got the string " + quoted(s));
   double value = 0.0;
   switch (parseNumber(s, value)) {
-    case NumberStatus::ok:
-      return value;
-    case NumberStatus::nan:
-      fail("expected a finite number, got NaN");
-    case NumberStatus::infinite:
-      fail("expected a finite number, got an infinite value");
-    case NumberStatus::not_a_number:
-      break;
+    case NumberStatus::ok: return value;
+    case NumberStatus::nan: fail("expected a finite number, got NaN");
+    case NumberStatus::infinite: fail("expected a finite number, got an infinite value");
+    case NumberStatus::not_a_number: break;
   }
   fail("expected a number, got " + quoted(s));
 }
@@ -151,9 +144,8 @@ double Value::asAngle() const {
   }
   std::string_view text = trim(s);
   double unit = 0.0;
-  for (const auto& [suffix, factor] :
-       {std::pair<std::string_view, double>{"deg", std::numbers::pi / 180.0},
-        std::pair<std::string_view, double>{"rad", 1.0}}) {
+  for (const auto& [suffix, factor] : {std::pair<std::string_view, double>{"deg", std::numbers::pi / 180.0},
+                                       std::pair<std::string_view, double>{"rad", 1.0}}) {
     if (text.ends_with(suffix)) {
       text = trim(text.substr(0, text.size() - suffix.size()));
       unit = factor;
@@ -190,9 +182,7 @@ Eigen::Vector3d Value::asUnitVector() const {
   const Eigen::Vector3d v = asVector3();
   const double norm = v.norm();
   if (norm < kZeroNorm) fail("expected a non-zero unit vector");
-  if (std::abs(norm - 1.0) > kUnitNormTolerance) {
-    fail("expected a unit vector, got norm " + formatNumber(norm));
-  }
+  if (std::abs(norm - 1.0) > kUnitNormTolerance) { fail("expected a unit vector, got norm " + formatNumber(norm)); }
   return v / norm;
 }
 
@@ -201,8 +191,7 @@ Rgba Value::asRgba() const {
   for (std::size_t i = 0; i < 4; ++i) {
     if (c[i] < 0.0 || c[i] > 1.0) element(node_[i], i).fail("expected a colour channel in [0, 1]");
   }
-  return Rgba(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]),
-              static_cast<float>(c[3]));
+  return Rgba(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]), static_cast<float>(c[3]));
 }
 
 Pose Value::asPose() const {
@@ -214,9 +203,7 @@ Pose Value::asPose() const {
   const auto quat = map.optional("quat_wxyz");
   if (rpy && quat) quat->fail("give either rpy or quat_wxyz, not both");
   if (rpy) {
-    if (!rpy->isSequence() || rpy->node().size() != 3) {
-      rpy->fail("expected a list of 3 angles [roll, pitch, yaw]");
-    }
+    if (!rpy->isSequence() || rpy->node().size() != 3) { rpy->fail("expected a list of 3 angles [roll, pitch, yaw]"); }
     double a[3];
     for (std::size_t i = 0; i < 3; ++i) a[i] = rpy->element(rpy->node()[i], i).asAngle();
     q = fromRpy(a[0], a[1], a[2]);
@@ -250,9 +237,7 @@ Value Value::element(const YAML::Node& node, std::size_t index) const {
   return Value(node, file_, path_ + "[" + std::to_string(index) + "]");
 }
 
-Value Value::at(const YAML::Node& node, std::string path) const {
-  return Value(node, file_, std::move(path));
-}
+Value Value::at(const YAML::Node& node, std::string path) const { return Value(node, file_, std::move(path)); }
 
 std::vector<std::pair<std::string, Value>> mapEntries(const Value& map) {
   if (!map.isMap()) {
@@ -268,8 +253,7 @@ std::vector<std::pair<std::string, Value>> mapEntries(const Value& map) {
     }
     const std::string name = kv.first.Scalar();
     const Value value = map.child(kv.second, name);
-    const bool seen =
-        std::any_of(entries.begin(), entries.end(), [&](const auto& e) { return e.first == name; });
+    const bool seen = std::any_of(entries.begin(), entries.end(), [&](const auto& e) { return e.first == name; });
     // Reported at the second occurrence's line.
     if (seen) map.at(kv.first, value.path()).fail("duplicate key");
     entries.emplace_back(name, value);
@@ -285,8 +269,7 @@ MapReader::MapReader(const Value& map, std::initializer_list<std::string_view> a
     const std::string name = kv.first.Scalar();
     if (!isOneOf(name, allowed)) {
       // Reported at the key's own line, which is where the typo is.
-      map_.at(kv.first, joinPath(map_.path(), name))
-          .fail("unknown key; expected one of: " + expected);
+      map_.at(kv.first, joinPath(map_.path(), name)).fail("unknown key; expected one of: " + expected);
     }
   }
 }
@@ -295,8 +278,7 @@ bool MapReader::has(std::string_view key) const { return optional(key).has_value
 
 Value MapReader::required(std::string_view key) const {
   if (auto v = optional(key)) return *v;
-  throw InputError(map_.file(), map_.line(), joinPath(map_.path(), std::string(key)),
-                   "missing required key");
+  throw InputError(map_.file(), map_.line(), joinPath(map_.path(), std::string(key)), "missing required key");
 }
 
 std::optional<Value> MapReader::optional(std::string_view key) const {

@@ -12,8 +12,8 @@ namespace tandem_test {
 
 /// The scene's arm chain (arm_base_link → arm_tip_link, with the tool offset).
 inline tandem::planner::KinematicChain armChain(const tandem::twin::Scene& scene) {
-  return tandem::planner::KinematicChain(*scene.robot.description, scene.robot.arm_base_link,
-                                         scene.robot.arm_tip_link, scene.robot.tool_offset);
+  return tandem::planner::KinematicChain(*scene.robot.description, scene.robot.arm_base_link, scene.robot.arm_tip_link,
+                                         scene.robot.tool_offset);
 }
 
 /// A uniformly drawn configuration that `checker` accepts (rejection

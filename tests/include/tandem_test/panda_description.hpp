@@ -49,11 +49,9 @@ inline std::array<std::pair<double, double>, 7> pandaLimits() {
 }
 
 /// X_parent_child from roll-pitch-yaw (URDF convention: R = Rz(y)·Ry(p)·Rx(r)).
-inline Pose xyzRpy(double x, double y, double z, double roll = 0, double pitch = 0,
-                   double yaw = 0) {
+inline Pose xyzRpy(double x, double y, double z, double roll = 0, double pitch = 0, double yaw = 0) {
   Pose X = Pose::Identity();
-  X.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-                Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+  X.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
                 Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
                    .toRotationMatrix();
   X.translation() = Eigen::Vector3d(x, y, z);
@@ -62,10 +60,9 @@ inline Pose xyzRpy(double x, double y, double z, double roll = 0, double pitch =
 
 /// Adds a joint and its child link to `robot`. The returned reference is
 /// valid until the next addJoint (it points into robot.joints).
-inline Joint& addJoint(RobotDescription& robot, const std::string& name, JointType type,
-                       const std::string& parent, const std::string& child, const Pose& origin,
-                       const Eigen::Vector3d& axis = Eigen::Vector3d::UnitZ(), double lower = 0.0,
-                       double upper = 0.0) {
+inline Joint& addJoint(RobotDescription& robot, const std::string& name, JointType type, const std::string& parent,
+                       const std::string& child, const Pose& origin,
+                       const Eigen::Vector3d& axis = Eigen::Vector3d::UnitZ(), double lower = 0.0, double upper = 0.0) {
   tandem::twin::Link link;
   link.name = child;
   robot.links.push_back(link);
@@ -108,20 +105,17 @@ inline RobotDescription pandaDescription() {
     origin.rotate(Eigen::AngleAxisd(dh[i].alpha, Eigen::Vector3d::UnitX()));
     origin.translate(Eigen::Vector3d(dh[i].a, 0.0, dh[i].d));
     const std::string n = std::to_string(i + 1);
-    addJoint(robot, "panda_joint" + n, JointType::revolute, "panda_link" + std::to_string(i),
-             "panda_link" + n, origin, Eigen::Vector3d::UnitZ(), lim[i].first, lim[i].second);
+    addJoint(robot, "panda_joint" + n, JointType::revolute, "panda_link" + std::to_string(i), "panda_link" + n, origin,
+             Eigen::Vector3d::UnitZ(), lim[i].first, lim[i].second);
   }
-  addJoint(robot, "panda_joint8", JointType::fixed, "panda_link7", "panda_link8",
-           xyzRpy(0, 0, kPandaFlangeD));
+  addJoint(robot, "panda_joint8", JointType::fixed, "panda_link7", "panda_link8", xyzRpy(0, 0, kPandaFlangeD));
   addJoint(robot, "panda_hand_joint", JointType::fixed, "panda_link8", "panda_hand",
            xyzRpy(0, 0, 0, 0, 0, -std::numbers::pi / 4.0));
-  addJoint(robot, "panda_hand_tcp_joint", JointType::fixed, "panda_hand", "panda_hand_tcp",
-           xyzRpy(0, 0, 0.1034));
-  addJoint(robot, "panda_finger_joint1", JointType::prismatic, "panda_hand", "panda_leftfinger",
-           xyzRpy(0, 0, 0.0584), Eigen::Vector3d::UnitY(), 0.0, 0.04);
-  Joint& f2 = addJoint(robot, "panda_finger_joint2", JointType::prismatic, "panda_hand",
-                       "panda_rightfinger", xyzRpy(0, 0, 0.0584), -Eigen::Vector3d::UnitY(), 0.0,
-                       0.04);
+  addJoint(robot, "panda_hand_tcp_joint", JointType::fixed, "panda_hand", "panda_hand_tcp", xyzRpy(0, 0, 0.1034));
+  addJoint(robot, "panda_finger_joint1", JointType::prismatic, "panda_hand", "panda_leftfinger", xyzRpy(0, 0, 0.0584),
+           Eigen::Vector3d::UnitY(), 0.0, 0.04);
+  Joint& f2 = addJoint(robot, "panda_finger_joint2", JointType::prismatic, "panda_hand", "panda_rightfinger",
+                       xyzRpy(0, 0, 0.0584), -Eigen::Vector3d::UnitY(), 0.0, 0.04);
   f2.mimic = tandem::twin::Mimic{"panda_finger_joint1", 1.0, 0.0};
   return robot;
 }
@@ -132,10 +126,8 @@ inline RobotDescription pandaDescription() {
 inline RobotDescription planarTwoLinkDescription(double l1 = 1.0, double l2 = 0.5) {
   RobotDescription robot = startRobot("planar2", "base");
   const double pi = std::numbers::pi;
-  addJoint(robot, "j1", JointType::revolute, "base", "link1", Pose::Identity(),
-           Eigen::Vector3d::UnitZ(), -pi, pi);
-  addJoint(robot, "j2", JointType::revolute, "link1", "link2", xyzRpy(l1, 0, 0),
-           Eigen::Vector3d::UnitZ(), -pi, pi);
+  addJoint(robot, "j1", JointType::revolute, "base", "link1", Pose::Identity(), Eigen::Vector3d::UnitZ(), -pi, pi);
+  addJoint(robot, "j2", JointType::revolute, "link1", "link2", xyzRpy(l1, 0, 0), Eigen::Vector3d::UnitZ(), -pi, pi);
   addJoint(robot, "tool_joint", JointType::fixed, "link2", "tool", xyzRpy(l2, 0, 0));
   return robot;
 }
@@ -149,12 +141,12 @@ inline RobotDescription prismaticChainDescription() {
   RobotDescription robot = startRobot("slider", "base");
   addJoint(robot, "mount_joint", JointType::fixed, "base", "mount",
            xyzRpy(0.1, 0.0, 0.2, 0.0, 0.0, std::numbers::pi / 6.0));
-  addJoint(robot, "shoulder", JointType::revolute, "mount", "l1", xyzRpy(0, 0, 0.05),
-           Eigen::Vector3d(0.0, 0.6, 0.8), -2.0, 2.0);
+  addJoint(robot, "shoulder", JointType::revolute, "mount", "l1", xyzRpy(0, 0, 0.05), Eigen::Vector3d(0.0, 0.6, 0.8),
+           -2.0, 2.0);
   addJoint(robot, "elbow_offset", JointType::fixed, "l1", "l1b",
            xyzRpy(0.0, 0.0, 0.3, std::numbers::pi / 2.0, 0.0, 0.0));
-  addJoint(robot, "slide", JointType::prismatic, "l1b", "slide_link", xyzRpy(0.02, 0, 0),
-           Eigen::Vector3d::UnitX(), 0.0, 0.5);
+  addJoint(robot, "slide", JointType::prismatic, "l1b", "slide_link", xyzRpy(0.02, 0, 0), Eigen::Vector3d::UnitX(), 0.0,
+           0.5);
   addJoint(robot, "wrist", JointType::continuous, "slide_link", "l2", xyzRpy(0.05, 0, 0));
   addJoint(robot, "tip_joint", JointType::fixed, "l2", "tip", xyzRpy(0, 0, 0.1, 0.3, -0.2, 0.1));
   addJoint(robot, "camera_joint", JointType::fixed, "mount", "camera", xyzRpy(0, 0.2, 0.1));

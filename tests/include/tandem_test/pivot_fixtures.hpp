@@ -21,8 +21,8 @@ namespace tandem_test {
 
 /// The loaded kettle scenario and what a pivot of its kettle needs.
 struct KettlePivot {
-  tandem::twin::Scenario scenario{tandem::twin::loadScenario(sourcePath("scenarios/pregrasp_kettle.yaml"),
-                                                             tandem::twin::AssetResolver{})};
+  tandem::twin::Scenario scenario{
+      tandem::twin::loadScenario(sourcePath("scenarios/pregrasp_kettle.yaml"), tandem::twin::AssetResolver{})};
   const tandem::twin::ObjectSpec& kettle{*scenario.scene.findObject("kettle")};
   tandem::planner::RobotModel model{*scenario.scene.robot.description, scenario.scene.robot.arm_base_link,
                                     scenario.scene.robot.arm_tip_link, scenario.scene.robot.tool_offset};
@@ -76,9 +76,9 @@ struct KettlePivot {
           world.restore(saved);
           continue;
         }
-        tandem::planner::PivotPath path = tandem::planner::planPivotPath(
-            ik, X_base_object0, pivot_base, g.X_object_tool, 0.0, angle, q0[6], q0[6], q0,
-            [&checker](const Eigen::VectorXd& q) { return checker.valid(q); });
+        tandem::planner::PivotPath path =
+            tandem::planner::planPivotPath(ik, X_base_object0, pivot_base, g.X_object_tool, 0.0, angle, q0[6], q0[6],
+                                           q0, [&checker](const Eigen::VectorXd& q) { return checker.valid(q); });
         checker.setIgnored({});
         world.restore(saved);
         if (path.track.solved()) return Found{g, std::move(path)};

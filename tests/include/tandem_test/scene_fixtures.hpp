@@ -33,21 +33,18 @@
 namespace tandem_test {
 
 /// An absolute path under the source tree, e.g. sourcePath("scenarios/x.yaml").
-inline std::string sourcePath(const std::string& relative) {
-  return std::string(TANDEM_SOURCE_DIR) + "/" + relative;
-}
+inline std::string sourcePath(const std::string& relative) { return std::string(TANDEM_SOURCE_DIR) + "/" + relative; }
 
 /// scenarios/make_accessible_three.yaml: a seated human (alice), the table and
 /// the box, a mug, a bottle and a small box, the Panda in its ready pose.
 inline tandem::twin::Scenario demoScenario() {
-  return tandem::twin::loadScenario(sourcePath("scenarios/make_accessible_three.yaml"),
-                                    tandem::twin::AssetResolver{});
+  return tandem::twin::loadScenario(sourcePath("scenarios/make_accessible_three.yaml"), tandem::twin::AssetResolver{});
 }
 
 /// The Panda description from scenarios/assets, loaded once per process.
 inline std::shared_ptr<const tandem::twin::RobotDescription> pandaRobot() {
-  static const auto robot = std::make_shared<const tandem::twin::RobotDescription>(tandem::twin::loadUrdf(
-      sourcePath("scenarios/assets/robots/panda/panda.urdf"), tandem::twin::AssetResolver{}));
+  static const auto robot = std::make_shared<const tandem::twin::RobotDescription>(
+      tandem::twin::loadUrdf(sourcePath("scenarios/assets/robots/panda/panda.urdf"), tandem::twin::AssetResolver{}));
   return robot;
 }
 
@@ -55,8 +52,8 @@ inline std::shared_ptr<const tandem::twin::RobotDescription> pandaRobot() {
 /// (0.04 m each, 0.08 m between the pads).
 inline tandem::twin::JointPositions pandaReady() {
   constexpr double kDeg = std::numbers::pi / 180.0;
-  return {{"panda_joint1", 0.0},        {"panda_joint2", -45.0 * kDeg}, {"panda_joint3", 0.0},
-          {"panda_joint4", -135.0 * kDeg}, {"panda_joint5", 0.0},        {"panda_joint6", 90.0 * kDeg},
+  return {{"panda_joint1", 0.0},           {"panda_joint2", -45.0 * kDeg}, {"panda_joint3", 0.0},
+          {"panda_joint4", -135.0 * kDeg}, {"panda_joint5", 0.0},          {"panda_joint6", 90.0 * kDeg},
           {"panda_joint7", 45.0 * kDeg},   {"panda_finger_joint1", 0.04}};
 }
 
@@ -82,8 +79,7 @@ inline tandem::twin::ObjectSpec boxObject(const std::string& name, const Eigen::
                                           const tandem::twin::Pose& X_W_object) {
   tandem::twin::ObjectSpec o;
   o.name = name;
-  o.mesh = std::make_shared<const tandem::twin::TriangleMesh>(
-      tandem::twin::tessellate(tandem::twin::Shape::box(size)));
+  o.mesh = std::make_shared<const tandem::twin::TriangleMesh>(tandem::twin::tessellate(tandem::twin::Shape::box(size)));
   o.mass = mass;
   o.pose = X_W_object;
   return o;
@@ -112,7 +108,8 @@ inline tandem::twin::Scene tableScene() {
   alice.name = "alice";
   alice.posture = tandem::twin::Posture::sitting;
   alice.stature = 1.70;
-  alice.pose = makePose({1.50, 0.0, 0.0}, Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitZ())));
+  alice.pose =
+      makePose({1.50, 0.0, 0.0}, Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitZ())));
   scene.humans.push_back(alice);
   return scene;
 }
@@ -142,8 +139,8 @@ inline tandem::twin::Pose topDownTcp(const Eigen::Vector3d& p_W) {
 /// deterministic numeric IK seeded from `seed` (the ready pose when empty).
 /// The fingers are not included. Throws std::runtime_error when IK fails.
 inline tandem::twin::JointPositions armConfiguration(const tandem::twin::Scene& scene,
-                                                      const tandem::twin::Pose& X_W_tool,
-                                                      tandem::twin::JointPositions seed = {}) {
+                                                     const tandem::twin::Pose& X_W_tool,
+                                                     tandem::twin::JointPositions seed = {}) {
   const tandem::planner::KinematicChain chain(*scene.robot.description, scene.robot.arm_base_link,
                                               scene.robot.arm_tip_link, scene.robot.tool_offset);
   if (seed.empty()) seed = pandaReady();

@@ -15,7 +15,6 @@ inline constexpr double kRestingTolerance = 0.01;
 /// One result per checked item of `expected`; `world` is the belief after
 /// the run and `report` supplies step outcomes and settle motions.
 [[nodiscard]] std::vector<ExpectationResult> checkExpectations(const twin::Expectations& expected,
-                                                               const twin::World& world,
-                                                               const RunReport& report);
+                                                               const twin::World& world, const RunReport& report);
 
 }  // namespace tandem::behaviors

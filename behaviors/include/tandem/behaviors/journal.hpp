@@ -41,7 +41,7 @@ struct JournalRun {
   std::string scenario_path;
   std::string scenario_hash;  ///< scenarioContentHash() of the file when the run started
   std::uint64_t seed{0};
-  std::string target;         ///< "twin" or a grpc:// URL
+  std::string target;                   ///< "twin" or a grpc:// URL
   std::string started_at, finished_at;  ///< UTC ISO 8601; finished_at empty while running
   std::string status;
   std::optional<std::int64_t> resumed_from;  ///< the run this one continued

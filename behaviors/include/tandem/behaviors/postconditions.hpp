@@ -11,20 +11,20 @@ namespace tandem::behaviors {
 
 /// Limits for "the object ends placed stably where it was planned".
 struct PlacementTolerances {
-  double max_settle_motion{0.01};   ///< m, release pose → rest pose
-  double max_position_error{0.02};  ///< m, rest pose vs planned X_W_place
+  double max_settle_motion{0.01};     ///< m, release pose → rest pose
+  double max_position_error{0.02};    ///< m, rest pose vs planned X_W_place
   double max_orientation_error{0.2};  ///< rad, rest orientation vs planned
-  double resting_tolerance{0.01};   ///< m, World::restingOn tolerance
+  double resting_tolerance{0.01};     ///< m, World::restingOn tolerance
 };
 
 struct PlacementCheck {
   /// Empty when every postcondition holds; otherwise "NAME: detail" for the
   /// first violated one (released, on_support, settle_motion, position, orientation).
   std::string violation;
-  double position_error{0.0};     ///< m
-  double orientation_error{0.0};  ///< rad
+  double position_error{0.0};           ///< m
+  double orientation_error{0.0};        ///< rad
   std::optional<double> settle_motion;  ///< m, when the release pose is known
-  std::string rested_on;          ///< body, empty when it rests on no support
+  std::string rested_on;                ///< body, empty when it rests on no support
 
   [[nodiscard]] bool ok() const { return violation.empty(); }
 };

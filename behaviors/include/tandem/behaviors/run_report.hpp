@@ -23,7 +23,7 @@ struct DryRunReport {
   /// "released", "on_support", "settle_motion", "position", "orientation")
   /// followed by ": " and the measured value against its limit.
   std::string violation;
-  double ms{0.0};  ///< wall time of the dry run (clone, execute, checks)
+  double ms{0.0};                        ///< wall time of the dry run (clone, execute, checks)
   std::optional<double> settle_motion;   ///< m, release pose → rest pose in the clone
   std::optional<double> position_error;  ///< m, rest pose vs the planned pose
   std::string rested_on;                 ///< body the object rests on in the clone, if any
@@ -54,7 +54,7 @@ struct PregraspInsertionReport {
   std::string why;
   std::optional<double> direct_payload_margin_kg;  ///< of the direct plan, when there was one
   bool succeeded{false};
-  std::string reason;  ///< why the rotation failed; empty when it succeeded
+  std::string reason;                 ///< why the rotation failed; empty when it succeeded
   std::optional<planner::Plan> plan;  ///< the rotation's plan
   std::vector<planner::StageReport> stages;
   std::optional<PivotOutcome> outcome;
@@ -73,7 +73,7 @@ struct StepReport {
   /// observed rest pose after release and settle.
   std::optional<double> settle_motion;
   std::map<std::string, twin::Pose> world_after;  ///< objects, as observed after the step
-  std::string image;  ///< file name of the step's picture, if one was written
+  std::string image;                              ///< file name of the step's picture, if one was written
 
   int attempts{0};  ///< plan/execute attempts, retries and fallbacks included
   /// Why each earlier attempt failed, in order (retries and fallbacks).
@@ -92,9 +92,9 @@ struct StepReport {
 
 struct ExpectationResult {
   std::string object;
-  std::string check;     ///< the key checked: "success", "on_support", "faces_eye", "held", ...
+  std::string check;  ///< the key checked: "success", "on_support", "faces_eye", "held", ...
   bool passed{false};
-  std::string detail;    ///< the measured value and the limit, in words
+  std::string detail;  ///< the measured value and the limit, in words
 };
 
 struct HumanSummary {

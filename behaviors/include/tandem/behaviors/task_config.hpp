@@ -25,7 +25,6 @@ namespace tandem::behaviors {
 [[nodiscard]] std::vector<planner::TaskRequest> makeTaskRequests(const twin::Scenario& scenario);
 
 /// The requests of step `index`'s fallbacks, in order (empty without any).
-[[nodiscard]] std::vector<planner::TaskRequest> makeFallbackRequests(const twin::Scenario& scenario,
-                                                                     std::size_t index);
+[[nodiscard]] std::vector<planner::TaskRequest> makeFallbackRequests(const twin::Scenario& scenario, std::size_t index);
 
 }  // namespace tandem::behaviors

@@ -33,9 +33,9 @@ struct JointInfo {
 };
 
 struct DriverInfo {
-  std::string name;              ///< "twin", or the robot's identifier
-  std::string protocol_version;  ///< "tandem.hw.v1"
-  std::vector<JointInfo> joints; ///< the arm joints the driver accepts in trajectories
+  std::string name;               ///< "twin", or the robot's identifier
+  std::string protocol_version;   ///< "tandem.hw.v1"
+  std::vector<JointInfo> joints;  ///< the arm joints the driver accepts in trajectories
   twin::GripperSpec gripper;
 };
 

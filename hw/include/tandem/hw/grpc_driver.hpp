@@ -14,8 +14,8 @@ namespace tandem::hw {
 /// grpcs://HOST:PORT (TLS). HOST is a name, an IPv4 address or [IPv6].
 struct GrpcEndpoint {
   std::string host;
-  int port{0};       ///< 1..65535
-  bool tls{false};   ///< grpcs://
+  int port{0};      ///< 1..65535
+  bool tls{false};  ///< grpcs://
   /// "host:port" as gRPC expects it.
   [[nodiscard]] std::string target() const;
 };
@@ -57,7 +57,7 @@ struct GrpcDriverOptions {
 
 /// One StreamState message.
 struct JointStateSample {
-  double stamp{0.0};  ///< s, robot clock
+  double stamp{0.0};                ///< s, robot clock
   twin::JointPositions positions;   ///< rad or m
   twin::JointPositions velocities;  ///< rad/s or m/s
 };

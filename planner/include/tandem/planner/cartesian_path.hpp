@@ -15,12 +15,12 @@
 namespace tandem::planner {
 
 struct CartesianPathOptions {
-  double position_step{0.01};        ///< m between consecutive IK targets
-  double rotation_step{0.05};        ///< rad between consecutive IK targets
-  double max_joint_step{0.2};        ///< rad (or m): largest joint change between consecutive IK solutions
-  double position_tolerance{0.002};  ///< m: tool origin to the line, anywhere on the returned path
+  double position_step{0.01};          ///< m between consecutive IK targets
+  double rotation_step{0.05};          ///< rad between consecutive IK targets
+  double max_joint_step{0.2};          ///< rad (or m): largest joint change between consecutive IK solutions
+  double position_tolerance{0.002};    ///< m: tool origin to the line, anywhere on the returned path
   double orientation_tolerance{0.02};  ///< rad: tool orientation to the interpolated one
-  double check_resolution{0.01};     ///< rad: collision checks along each joint-space segment (L∞ step)
+  double check_resolution{0.01};       ///< rad: collision checks along each joint-space segment (L∞ step)
   /// IK per step; the path always uses no restarts and no wall-clock budget
   /// (the solution must stay on the branch of the previous one, and be a
   /// function of the inputs).
@@ -53,8 +53,7 @@ struct CartesianPathResult {
 /// options.check_resolution. Throws std::invalid_argument when q_start is
 /// not dim dof or a step option is not positive.
 [[nodiscard]] CartesianPathResult planCartesianPath(const KinematicChain& chain, const StateValidity& valid,
-                                                    const Eigen::VectorXd& q_start,
-                                                    const twin::Pose& X_base_tool_goal,
+                                                    const Eigen::VectorXd& q_start, const twin::Pose& X_base_tool_goal,
                                                     const CartesianPathOptions& options = {});
 
 /// The tool's deviation from the segment X_base_from → X_base_to at q:

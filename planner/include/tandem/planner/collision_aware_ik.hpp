@@ -44,8 +44,7 @@ struct CollisionAwareIkResult {
 /// that yields a valid solution (the nearest to q_seed among that attempt's
 /// valid ones).
 [[nodiscard]] CollisionAwareIkResult solveCollisionFreeIk(const IkSolverFn& solver, const StateValidity& valid,
-                                                          const twin::Pose& X_base_tool,
-                                                          const Eigen::VectorXd& q_seed,
+                                                          const twin::Pose& X_base_tool, const Eigen::VectorXd& q_seed,
                                                           const CollisionAwareIkOptions& options = {});
 
 }  // namespace tandem::planner

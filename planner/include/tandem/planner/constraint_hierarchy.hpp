@@ -25,16 +25,15 @@ namespace detail {
 
 // Depth first from stage `s`; true once max_feasible candidates are found.
 template <class C>
-bool descend(SearchEngine<C>& engine, std::size_t s, const C& candidate, std::size_t level,
-             std::size_t max_feasible, std::vector<C>& feasible) {
+bool descend(SearchEngine<C>& engine, std::size_t s, const C& candidate, std::size_t level, std::size_t max_feasible,
+             std::vector<C>& feasible) {
   if (s == engine.size()) {
     feasible.push_back(candidate);
     return feasible.size() >= max_feasible;
   }
   if (engine.relaxed(s)) return descend(engine, s + 1, candidate, level, max_feasible, feasible);
   if (engine.stage(s).kind == StageKind::filter) {
-    return engine.passes(s, candidate, level) &&
-           descend(engine, s + 1, candidate, level, max_feasible, feasible);
+    return engine.passes(s, candidate, level) && descend(engine, s + 1, candidate, level, max_feasible, feasible);
   }
   for (const C& next : engine.expand(s, candidate, level)) {
     if (descend(engine, s + 1, next, level, max_feasible, feasible)) return true;

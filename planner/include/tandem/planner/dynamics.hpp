@@ -30,8 +30,7 @@ inline Eigen::Vector3d standardGravity() { return {0.0, 0.0, -9.81}; }
 /// The outward pass places every body (with the base accelerated by −gravity,
 /// each body's acceleration is −gravity); the inward pass sums each body's
 /// force and moment about every joint axis.
-[[nodiscard]] Eigen::VectorXd gravityTorques(const RobotModel& model, RobotData& data,
-                                             const Eigen::VectorXd& q,
+[[nodiscard]] Eigen::VectorXd gravityTorques(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q,
                                              const Eigen::Vector3d& gravity = standardGravity());
 
 /// ∂τ_g/∂q (dof × dof, symmetric: the Hessian of V), analytic.
@@ -41,19 +40,19 @@ inline Eigen::Vector3d standardGravity() { return {0.0, 0.0, -9.81}; }
 
 /// A point mass held by the tool.
 struct Payload {
-  double mass{0.0};                                  ///< kg
+  double mass{0.0};                                      ///< kg
   Eigen::Vector3d com_in_tool{Eigen::Vector3d::Zero()};  ///< m, its COM in the tool frame
 };
 
 /// The torques (dim dof) that hold `payload` against `gravity`: Jᵀ·F with
 /// F = [f; (c − p_tool) × f], f = −mass·gravity, J the tool Jacobian.
-[[nodiscard]] Eigen::VectorXd payloadTorques(const RobotModel& model, RobotData& data,
-                                             const Eigen::VectorXd& q, const Payload& payload,
+[[nodiscard]] Eigen::VectorXd payloadTorques(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q,
+                                             const Payload& payload,
                                              const Eigen::Vector3d& gravity = standardGravity());
 
 struct PayloadMarginOptions {
-  Eigen::Vector3d gravity{standardGravity()};               ///< m/s², base frame
-  Eigen::Vector3d com_in_tool{Eigen::Vector3d::Zero()};     ///< m, payload COM in the tool frame
+  Eigen::Vector3d gravity{standardGravity()};            ///< m/s², base frame
+  Eigen::Vector3d com_in_tool{Eigen::Vector3d::Zero()};  ///< m, payload COM in the tool frame
   /// A joint whose torque changes by at most this much per kg of payload
   /// (N·m/kg) is not loaded by the payload and cannot limit it.
   double min_loading{1e-9};
@@ -83,8 +82,7 @@ struct PayloadMargin {
 };
 
 /// Joints with an effort limit of 0 (unspecified in the URDF) are ignored.
-[[nodiscard]] PayloadMargin payloadMargin(const RobotModel& model, RobotData& data,
-                                          const Eigen::VectorXd& q,
+[[nodiscard]] PayloadMargin payloadMargin(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q,
                                           const PayloadMarginOptions& options = {});
 
 struct PayloadMarginGradient {
@@ -99,9 +97,8 @@ struct PayloadMarginGradient {
 
 /// One projected gradient-ascent step on the margin: q + step·∂mass/∂q,
 /// clamped into the joint limits. step in rad² per kg (≥ 0).
-[[nodiscard]] Eigen::VectorXd payloadMarginStep(const RobotModel& model, RobotData& data,
-                                                const Eigen::VectorXd& q, double step,
-                                                const PayloadMarginOptions& options = {});
+[[nodiscard]] Eigen::VectorXd payloadMarginStep(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q,
+                                                double step, const PayloadMarginOptions& options = {});
 
 /// Chang & Pollard's single-joint torque cost (§IV-B): the magnitude of the
 /// static torque of one chosen joint with the payload held,
@@ -112,9 +109,8 @@ struct JointTorqueCost {
   double torque{0.0};        ///< the signed τ_j, N·m
   Eigen::VectorXd gradient;  ///< ∂cost/∂q, dim dof
 };
-[[nodiscard]] JointTorqueCost singleJointTorqueCost(const RobotModel& model, RobotData& data,
-                                                    const Eigen::VectorXd& q, int joint,
-                                                    double payload_mass,
+[[nodiscard]] JointTorqueCost singleJointTorqueCost(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q,
+                                                    int joint, double payload_mass,
                                                     const PayloadMarginOptions& options = {});
 
 }  // namespace tandem::planner

@@ -19,9 +19,9 @@ enum class Ability : std::uint8_t { see = 0, reach = 1 };
 enum class EffortLevel : std::uint8_t { none = 0, arm_or_head = 1, torso = 2, whole_body = 3, displacement = 4 };
 
 inline constexpr std::size_t kEffortLevelCount = 5;
-inline constexpr std::array<EffortLevel, kEffortLevelCount> kEffortLevels{
-    EffortLevel::none, EffortLevel::arm_or_head, EffortLevel::torso, EffortLevel::whole_body,
-    EffortLevel::displacement};
+inline constexpr std::array<EffortLevel, kEffortLevelCount> kEffortLevels{EffortLevel::none, EffortLevel::arm_or_head,
+                                                                          EffortLevel::torso, EffortLevel::whole_body,
+                                                                          EffortLevel::displacement};
 
 /// The levels an ability uses, least first: all five for see; reach starts at arm.
 [[nodiscard]] std::vector<EffortLevel> levelsOf(Ability ability);

@@ -23,21 +23,21 @@ namespace tandem::planner {
 /// z axis, its front face at z = tcp_to_tip − finger_length.
 /// Defaults approximate a Franka Emika hand (m).
 struct GripperGeometry {
-  double max_opening{0.08};       ///< m, the widest finger gap
-  double min_opening{0.005};      ///< m, objects thinner than this are not graspable
-  double finger_length{0.05};     ///< m, along z_T
-  double finger_width{0.02};      ///< m, along x_T
-  double finger_thickness{0.01};  ///< m, along y_T
-  double tcp_to_tip{0.01};        ///< m, from the TCP forward to the fingertips
+  double max_opening{0.08};                    ///< m, the widest finger gap
+  double min_opening{0.005};                   ///< m, objects thinner than this are not graspable
+  double finger_length{0.05};                  ///< m, along z_T
+  double finger_width{0.02};                   ///< m, along x_T
+  double finger_thickness{0.01};               ///< m, along y_T
+  double tcp_to_tip{0.01};                     ///< m, from the TCP forward to the fingertips
   Eigen::Vector3d palm_size{0.06, 0.2, 0.06};  ///< m, full extents along x_T, y_T, z_T
 };
 
 struct GraspOptions {
-  double friction{0.5};          ///< Coulomb μ; the cone half-angle is atan μ
-  int surface_samples{500};      ///< contact candidates sampled on the surface, area-weighted
-  int approaches_per_axis{8};    ///< rolls about each grasp axis, evenly spaced over 2π
-  std::uint64_t seed{1};         ///< seeds std::mt19937_64; same seed, same grasps
-  int max_grasps{200};           ///< the best this many are kept
+  double friction{0.5};        ///< Coulomb μ; the cone half-angle is atan μ
+  int surface_samples{500};    ///< contact candidates sampled on the surface, area-weighted
+  int approaches_per_axis{8};  ///< rolls about each grasp axis, evenly spaced over 2π
+  std::uint64_t seed{1};       ///< seeds std::mt19937_64; same seed, same grasps
+  int max_grasps{200};         ///< the best this many are kept
   /// m: the fingers open this much wider than the object (width + clearance
   /// ≤ max_opening) and are checked for collision opened so.
   double clearance{0.005};
@@ -53,10 +53,10 @@ struct GraspOptions {
 
 struct GripperGrasp {
   twin::Pose X_object_tool{twin::Pose::Identity()};  ///< the TCP frame T in the object frame
-  double width{0.0};         ///< m, the distance between the two contacts
-  double score{0.0};         ///< in [0, 1], higher is better
-  double com_distance{0.0};  ///< m, from the TCP to the centre of mass
-  double antipodal_quality{0.0};  ///< in [0, 1]: 1 = both contact normals on the grasp axis
+  double width{0.0};                                 ///< m, the distance between the two contacts
+  double score{0.0};                                 ///< in [0, 1], higher is better
+  double com_distance{0.0};                          ///< m, from the TCP to the centre of mass
+  double antipodal_quality{0.0};                     ///< in [0, 1]: 1 = both contact normals on the grasp axis
 };
 
 /// Grasps for `mesh` (object frame, m; closed and wound counter-clockwise
@@ -67,8 +67,7 @@ struct GripperGrasp {
 /// grasps, zero-area triangles are never sampled or hit, and an open mesh is
 /// grasped only where both contacts exist (no hull is substituted).
 /// Throws std::invalid_argument on non-positive sizes, counts or friction.
-[[nodiscard]] std::vector<GripperGrasp> computeGripperGrasps(const twin::TriangleMesh& mesh,
-                                                             const Eigen::Vector3d& com,
+[[nodiscard]] std::vector<GripperGrasp> computeGripperGrasps(const twin::TriangleMesh& mesh, const Eigen::Vector3d& com,
                                                              const GripperGeometry& gripper,
                                                              const GraspOptions& options = {});
 

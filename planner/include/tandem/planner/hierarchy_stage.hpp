@@ -40,14 +40,14 @@ struct Stage {
   using Expand = std::function<std::vector<C>(const C& parent, std::size_t level)>;
   using Check = std::function<Rejection(const C& candidate, std::size_t level)>;
 
-  std::string name;                   ///< e.g. "places_PL"; unique within the task
+  std::string name;  ///< e.g. "places_PL"; unique within the task
   StageKind kind{StageKind::filter};
-  Expand expand;                      ///< generators: the batch for one parent, in search order
-  Check check;                        ///< filters
+  Expand expand;  ///< generators: the batch for one parent, in search order
+  Check check;    ///< filters
   /// Constraint name under which this filter may be dropped (several stages
   /// may share one); empty = never relaxed. Generators cannot be relaxed.
   std::string relaxable;
-  bool expensive{false};              ///< counted in HierarchyReport::expensive_checks
+  bool expensive{false};  ///< counted in HierarchyReport::expensive_checks
   /// What the candidates reaching this stage are, for the failure sentence;
   /// "{level}" is replaced by the level label. Empty: "candidate of '<name>' at level '{level}'".
   std::string subject;
@@ -57,8 +57,8 @@ struct Stage {
 
 template <class C>
 struct Task {
-  std::vector<Stage<C>> stages;      ///< in order: cheap first, expensive last (Fig. 6)
-  std::vector<std::string> levels;   ///< outer loop, least first; the index is passed to the stages
+  std::vector<Stage<C>> stages;          ///< in order: cheap first, expensive last (Fig. 6)
+  std::vector<std::string> levels;       ///< outer loop, least first; the index is passed to the stages
   std::vector<std::string> relax_order;  ///< constraint names, dropped cumulatively in this order
 };
 

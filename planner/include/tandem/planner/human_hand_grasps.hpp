@@ -34,18 +34,18 @@ namespace tandem::planner {
 /// proportions (palm length, finger and pad sizes, palm thickness) are round
 /// fractions of hand length chosen for an envelope, not measured values.
 struct HumanHandGeometry {
-  double hand_length{0.189};   ///< m, wrist crease to the middle fingertip
-  double hand_breadth{0.084};  ///< m, across the metacarpal heads (x_H)
-  double palm_length{0.107};   ///< m, wrist crease to the knuckles (y_H in a power grasp)
-  double palm_thickness{0.03};  ///< m, back of the hand to the palm (z_H)
-  double finger_length{0.082};  ///< m, knuckle to fingertip; bounds how far fingers reach (z_H)
+  double hand_length{0.189};       ///< m, wrist crease to the middle fingertip
+  double hand_breadth{0.084};      ///< m, across the metacarpal heads (x_H)
+  double palm_length{0.107};       ///< m, wrist crease to the knuckles (y_H in a power grasp)
+  double palm_thickness{0.03};     ///< m, back of the hand to the palm (z_H)
+  double finger_length{0.082};     ///< m, knuckle to fingertip; bounds how far fingers reach (z_H)
   double finger_thickness{0.018};  ///< m, one finger's depth (y_H)
-  double pad_width{0.019};     ///< m, a fingertip's breadth (x_H), for the pinch pads
+  double pad_width{0.019};         ///< m, a fingertip's breadth (x_H), for the pinch pads
   /// m: a pinch's pads reach this far past the grasp centre along z_H.
   double pad_reach{0.008};
-  double power_max_aperture{0.10};  ///< m, the widest object a power grasp encloses
+  double power_max_aperture{0.10};   ///< m, the widest object a power grasp encloses
   double power_min_aperture{0.015};  ///< m, thinner than this the fingers cannot wrap
-  double pinch_max_aperture{0.08};  ///< m, the widest thumb–index span
+  double pinch_max_aperture{0.08};   ///< m, the widest thumb–index span
   double pinch_min_aperture{0.002};  ///< m
 
   /// The hand of a person `stature_m` (m) tall, every size scaled from the
@@ -102,8 +102,7 @@ struct HandGrasp {
 /// m), sorted by score descending. Deterministic for a given options.seed.
 /// Empty if nothing fits. Throws std::invalid_argument on bad sizes, counts,
 /// friction, or triangles indexing missing vertices.
-[[nodiscard]] std::vector<HandGrasp> computeHumanHandGrasps(const twin::TriangleMesh& mesh,
-                                                            const Eigen::Vector3d& com,
+[[nodiscard]] std::vector<HandGrasp> computeHumanHandGrasps(const twin::TriangleMesh& mesh, const Eigen::Vector3d& com,
                                                             const HumanHandGeometry& hand,
                                                             const HandGraspOptions& options = {});
 

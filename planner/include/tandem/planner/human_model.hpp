@@ -37,9 +37,9 @@ struct MotionRanges {
   double head_pitch_up{60.0 * M_PI / 180.0};    ///< rad above horizontal
   double torso_yaw{40.0 * M_PI / 180.0};        ///< rad, either side
   double torso_lean{30.0 * M_PI / 180.0};       ///< rad, forward, about the hip
-  int torso_yaw_steps{2};   ///< samples per side of the yaw range (≥ 1)
-  int torso_lean_steps{2};  ///< samples of the lean range beyond 0 (≥ 1)
-  int turn_steps{16};       ///< headings sampled when turning in place (≥ 4)
+  int torso_yaw_steps{2};                       ///< samples per side of the yaw range (≥ 1)
+  int torso_lean_steps{2};                      ///< samples of the lean range beyond 0 (≥ 1)
+  int turn_steps{16};                           ///< headings sampled when turning in place (≥ 4)
 };
 
 /// Walking for the displacement level: standing positions on free floor.

@@ -20,8 +20,7 @@ struct SweepOptions {
 
 /// Every in-limit solution for q7 = lower₇, lower₇ + step, …, upper₇ (the
 /// upper limit always included). Throws std::invalid_argument when step ≤ 0.
-[[nodiscard]] std::vector<Eigen::VectorXd> sweepRedundancy(const PandaIk& ik,
-                                                           const twin::Pose& X_base_tool,
+[[nodiscard]] std::vector<Eigen::VectorXd> sweepRedundancy(const PandaIk& ik, const twin::Pose& X_base_tool,
                                                            const SweepOptions& options = {});
 
 /// The analytic solution nearest to q_seed (Euclidean joint distance) over
@@ -30,16 +29,14 @@ struct SweepOptions {
 /// nearest among all swept q7 values. status is solved or not_converged;
 /// attempts counts the q7 values tried. q_seed dim 7 (throws otherwise).
 [[nodiscard]] IkResult solveAnalyticNearest(const PandaIk& ik, const twin::Pose& X_base_tool,
-                                            const Eigen::VectorXd& q_seed,
-                                            const SweepOptions& options = {});
+                                            const Eigen::VectorXd& q_seed, const SweepOptions& options = {});
 
 /// The fast variant: walks q7 outwards from the seed's q7 in the same way and
 /// returns, at the first q7 that has any solution, the one nearest q_seed.
 /// Usually one or two analytic solves; the result keeps the seed's q7 when
 /// that is feasible, but it need not be the nearest over all q7.
 [[nodiscard]] IkResult solveAnalyticFromSeed(const PandaIk& ik, const twin::Pose& X_base_tool,
-                                             const Eigen::VectorXd& q_seed,
-                                             const SweepOptions& options = {});
+                                             const Eigen::VectorXd& q_seed, const SweepOptions& options = {});
 
 enum class IkSolverChoice {
   automatic,  ///< analytic when the chain is Panda-class, else numeric
@@ -55,8 +52,8 @@ class ArmIkSolver {
   /// not Panda-class (the message says why).
   /// With `nearest`, analytic solves search all of q7 for the solution
   /// nearest the seed (slower; see solveAnalyticNearest).
-  ArmIkSolver(const RobotModel& model, IkSolverChoice choice = IkSolverChoice::automatic,
-              IkOptions numeric = {}, SweepOptions sweep = {}, bool nearest = false);
+  ArmIkSolver(const RobotModel& model, IkSolverChoice choice = IkSolverChoice::automatic, IkOptions numeric = {},
+              SweepOptions sweep = {}, bool nearest = false);
   ~ArmIkSolver();
   ArmIkSolver(ArmIkSolver&&) noexcept;
   ArmIkSolver& operator=(ArmIkSolver&&) = delete;

@@ -29,22 +29,21 @@ struct JointPathOptions {
 
 /// True when every state on the straight line a→b, at most `max_step` apart
 /// in every joint, is valid (both ends included).
-[[nodiscard]] bool straightLineValid(const StateValidity& valid, const Eigen::VectorXd& a,
-                                     const Eigen::VectorXd& b, double max_step);
+[[nodiscard]] bool straightLineValid(const StateValidity& valid, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                     double max_step);
 
 /// Waypoints from a to b (both included), each consecutive pair a valid
 /// straight line, or nullopt. Via points stay within [lower, upper].
 [[nodiscard]] std::optional<std::vector<Eigen::VectorXd>> findJointPath(
-    const StateValidity& valid, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-    const Eigen::VectorXd& lower, const Eigen::VectorXd& upper, const JointPathOptions& options);
+    const StateValidity& valid, const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& lower,
+    const Eigen::VectorXd& upper, const JointPathOptions& options);
 
 /// Times waypoints so that no joint exceeds velocity_scale × its limit on a
 /// segment (trapezoid-free: constant speed per segment, at least min_segment_s).
 /// velocity_limits: rad/s or m/s, dim = joint count; a zero limit means 1.0.
 [[nodiscard]] twin::JointTrajectory timeParametrize(const std::vector<Eigen::VectorXd>& waypoints,
                                                     const std::vector<std::string>& joint_names,
-                                                    const Eigen::VectorXd& velocity_limits,
-                                                    double velocity_scale = 0.5,
+                                                    const Eigen::VectorXd& velocity_limits, double velocity_scale = 0.5,
                                                     double min_segment_s = 0.05);
 
 }  // namespace tandem::planner

@@ -41,8 +41,8 @@ class KinematicChain {
   /// Throws std::invalid_argument, naming the links or joints, when either
   /// link is unknown, when base_link is not an ancestor of (or equal to)
   /// tip_link, or when a floating or planar joint lies on the path.
-  KinematicChain(const twin::RobotDescription& robot, const std::string& base_link,
-                 const std::string& tip_link, const twin::Pose& X_tip_tool = twin::Pose::Identity());
+  KinematicChain(const twin::RobotDescription& robot, const std::string& base_link, const std::string& tip_link,
+                 const twin::Pose& X_tip_tool = twin::Pose::Identity());
 
   /// Movable (revolute, continuous, prismatic) non-mimic joints on the chain.
   [[nodiscard]] int dof() const { return static_cast<int>(joint_names_.size()); }
@@ -81,8 +81,8 @@ class KinematicChain {
   /// that are not chain joints are ignored (a full robot state is fine). A
   /// chain joint missing from `q` throws std::invalid_argument naming it, or
   /// reads 0 with MissingJoint::zero.
-  [[nodiscard]] Eigen::VectorXd fromJointPositions(
-      const twin::JointPositions& q, MissingJoint missing = MissingJoint::throw_error) const;
+  [[nodiscard]] Eigen::VectorXd fromJointPositions(const twin::JointPositions& q,
+                                                   MissingJoint missing = MissingJoint::throw_error) const;
 
   /// True when lower − tol ≤ q(i) ≤ upper + tol for every i (tol in rad or m)
   /// and q has dim dof.
@@ -99,8 +99,8 @@ class KinematicChain {
     Eigen::Matrix3d R_prev_joint;  ///< rotation of X_prev_joint
     Eigen::Vector3d p_prev_joint;  ///< translation of X_prev_joint, m
     bool prismatic{false};
-    int q_index{0};                ///< index into q of the joint (or its mimic leader)
-    double multiplier{1.0};        ///< joint value = multiplier·q(q_index) + offset
+    int q_index{0};          ///< index into q of the joint (or its mimic leader)
+    double multiplier{1.0};  ///< joint value = multiplier·q(q_index) + offset
     double offset{0.0};
   };
 

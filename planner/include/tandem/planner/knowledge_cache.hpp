@@ -42,8 +42,8 @@ enum class CacheStatus {
 struct CacheOutcome {
   CacheStatus status{CacheStatus::disabled};
   std::uint64_t key{0};
-  std::string path;    ///< the cache file, empty when disabled
-  std::string detail;  ///< why a file was rejected or could not be written; empty otherwise
+  std::string path;        ///< the cache file, empty when disabled
+  std::string detail;      ///< why a file was rejected or could not be written; empty otherwise
   double read_ms{0.0};     ///< reading and validating the file
   double compute_ms{0.0};  ///< computeObjectKnowledge; 0 on a hit
   double write_ms{0.0};    ///< serialising and writing

@@ -37,10 +37,10 @@ struct MotionPlanOptions {
 
 enum class MotionPlanStatus {
   success,
-  invalid_start,   ///< the start is out of limits or in collision
-  invalid_goal,    ///< the goal is out of limits or in collision
-  no_path,         ///< RRTConnect used its iterations without connecting the trees
-  invalid_input,   ///< sizes differ or a limit is not finite
+  invalid_start,  ///< the start is out of limits or in collision
+  invalid_goal,   ///< the goal is out of limits or in collision
+  no_path,        ///< RRTConnect used its iterations without connecting the trees
+  invalid_input,  ///< sizes differ or a limit is not finite
 };
 
 /// Stable lowercase name ("success", "invalid_start", ...).

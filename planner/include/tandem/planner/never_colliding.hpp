@@ -35,7 +35,7 @@ struct LinkPair {
   std::string link_a;  ///< URDF order: link_a comes before link_b
   std::string link_b;
   DisabledReason reason{DisabledReason::never};
-  int collisions{0};   ///< samples in which the pair collided
+  int collisions{0};  ///< samples in which the pair collided
   bool operator==(const LinkPair&) const = default;
 };
 

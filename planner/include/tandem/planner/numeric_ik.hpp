@@ -52,8 +52,8 @@ struct IkResult {
   Eigen::VectorXd q;
   double position_error{std::numeric_limits<double>::infinity()};     ///< m, of q
   double orientation_error{std::numeric_limits<double>::infinity()};  ///< rad, of q
-  int iterations{0};  ///< LM iterations summed over attempts
-  int attempts{0};    ///< 1 + restarts used
+  int iterations{0};                                                  ///< LM iterations summed over attempts
+  int attempts{0};                                                    ///< 1 + restarts used
 
   [[nodiscard]] bool solved() const { return status == IkStatus::solved; }
 };
@@ -77,8 +77,7 @@ struct IkResult {
 /// nearest to q_seed in the Euclidean joint-space norm. q_seed must be dim
 /// dof here. With no solution found the result is as solveIk's.
 /// `iterations` and `attempts` count all the work done.
-[[nodiscard]] IkResult solveIkNearest(const KinematicChain& chain,
-                                      const twin::Pose& X_base_tool_target,
+[[nodiscard]] IkResult solveIkNearest(const KinematicChain& chain, const twin::Pose& X_base_tool_target,
                                       const Eigen::VectorXd& q_seed, const IkOptions& options = {},
                                       int max_solutions = 4);
 

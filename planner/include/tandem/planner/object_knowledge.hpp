@@ -32,9 +32,9 @@ struct KnowledgeParams {
 };
 
 struct ObjectKnowledge {
-  std::vector<GripperGrasp> grasps;          ///< the robot gripper's, best first
-  std::vector<StablePlacement> placements;   ///< most stable first
-  std::vector<HandGrasp> hand_grasps;        ///< the human hand's, best first
+  std::vector<GripperGrasp> grasps;         ///< the robot gripper's, best first
+  std::vector<StablePlacement> placements;  ///< most stable first
+  std::vector<HandGrasp> hand_grasps;       ///< the human hand's, best first
   /// Pairs of indices into `grasps` and `hand_grasps`, best first.
   std::vector<SimultaneousPair> simultaneous;
   /// Orientations to hold the object in space (unit quaternions, w >= 0).
@@ -56,8 +56,7 @@ struct KnowledgeTimings {
 [[nodiscard]] ObjectKnowledge computeObjectKnowledge(const twin::ObjectSpec& object, const KnowledgeParams& params,
                                                      KnowledgeTimings* timings = nullptr);
 
-[[nodiscard]] ObjectKnowledge computeObjectKnowledge(const twin::ObjectSpec& object,
-                                                     const GripperGeometry& gripper,
+[[nodiscard]] ObjectKnowledge computeObjectKnowledge(const twin::ObjectSpec& object, const GripperGeometry& gripper,
                                                      const GraspOptions& grasp_options,
                                                      const StablePlacementOptions& placement_options);
 
@@ -67,7 +66,7 @@ struct KnowledgeTimings {
 // adding a field is one line here. `v` is called as v(field) for each field;
 // T is the struct, const or not.
 template <class V, class T>
-  requires std::is_same_v<std::remove_const_t<T>, KnowledgeParams>
+requires std::is_same_v<std::remove_const_t<T>, KnowledgeParams>
 void forEachField(V& v, T& p) {
   v(p.gripper);
   v(p.grasps);
@@ -79,7 +78,7 @@ void forEachField(V& v, T& p) {
 }
 
 template <class V, class T>
-  requires std::is_same_v<std::remove_const_t<T>, ObjectKnowledge>
+requires std::is_same_v<std::remove_const_t<T>, ObjectKnowledge>
 void forEachField(V& v, T& k) {
   v(k.grasps);
   v(k.placements);
@@ -89,7 +88,7 @@ void forEachField(V& v, T& k) {
 }
 
 template <class V, class T>
-  requires std::is_same_v<std::remove_const_t<T>, GripperGeometry>
+requires std::is_same_v<std::remove_const_t<T>, GripperGeometry>
 void forEachField(V& v, T& g) {
   v(g.max_opening);
   v(g.min_opening);
@@ -101,7 +100,7 @@ void forEachField(V& v, T& g) {
 }
 
 template <class V, class T>
-  requires std::is_same_v<std::remove_const_t<T>, GraspOptions>
+requires std::is_same_v<std::remove_const_t<T>, GraspOptions>
 void forEachField(V& v, T& o) {
   v(o.friction);
   v(o.surface_samples);
@@ -116,7 +115,7 @@ void forEachField(V& v, T& o) {
 }
 
 template <class V, class T>
-  requires std::is_same_v<std::remove_const_t<T>, StablePlacementOptions>
+requires std::is_same_v<std::remove_const_t<T>, StablePlacementOptions>
 void forEachField(V& v, T& o) {
   v(o.com_margin);
   v(o.coplanar_tolerance);
@@ -124,7 +123,7 @@ void forEachField(V& v, T& o) {
 }
 
 template <class V, class T>
-  requires std::is_same_v<std::remove_const_t<T>, GripperGrasp>
+requires std::is_same_v<std::remove_const_t<T>, GripperGrasp>
 void forEachField(V& v, T& g) {
   v(g.X_object_tool);
   v(g.width);
@@ -134,7 +133,7 @@ void forEachField(V& v, T& g) {
 }
 
 template <class V, class T>
-  requires std::is_same_v<std::remove_const_t<T>, StablePlacement>
+requires std::is_same_v<std::remove_const_t<T>, StablePlacement>
 void forEachField(V& v, T& p) {
   v(p.contact_normal);
   v(p.X_plane_object);
@@ -145,7 +144,7 @@ void forEachField(V& v, T& p) {
 }
 
 template <class V, class T>
-  requires std::is_same_v<std::remove_const_t<T>, HumanHandGeometry>
+requires std::is_same_v<std::remove_const_t<T>, HumanHandGeometry>
 void forEachField(V& v, T& h) {
   v(h.hand_length);
   v(h.hand_breadth);
@@ -162,7 +161,7 @@ void forEachField(V& v, T& h) {
 }
 
 template <class V, class T>
-  requires std::is_same_v<std::remove_const_t<T>, HandGraspOptions>
+requires std::is_same_v<std::remove_const_t<T>, HandGraspOptions>
 void forEachField(V& v, T& o) {
   v(o.friction);
   v(o.surface_samples);
@@ -177,7 +176,7 @@ void forEachField(V& v, T& o) {
 }
 
 template <class V, class T>
-  requires std::is_same_v<std::remove_const_t<T>, SimultaneousOptions>
+requires std::is_same_v<std::remove_const_t<T>, SimultaneousOptions>
 void forEachField(V& v, T& o) {
   v(o.min_clearance);
   v(o.max_pairs);
@@ -187,7 +186,7 @@ void forEachField(V& v, T& o) {
 }
 
 template <class V, class T>
-  requires std::is_same_v<std::remove_const_t<T>, HandGrasp>
+requires std::is_same_v<std::remove_const_t<T>, HandGrasp>
 void forEachField(V& v, T& g) {
   v(g.X_object_hand);
   v(g.kind);
@@ -199,7 +198,7 @@ void forEachField(V& v, T& g) {
 }
 
 template <class V, class T>
-  requires std::is_same_v<std::remove_const_t<T>, SimultaneousPair>
+requires std::is_same_v<std::remove_const_t<T>, SimultaneousPair>
 void forEachField(V& v, T& p) {
   v(p.gripper);
   v(p.hand);

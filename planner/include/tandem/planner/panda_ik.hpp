@@ -37,19 +37,18 @@ using Vector7d = Eigen::Matrix<double, 7, 1>;
 /// The lengths and fixed frames of a Panda-class chain (see the table above).
 struct PandaGeometry {
   twin::Pose X_base_joint1{twin::Pose::Identity()};  ///< joint-1 frame at q = 0, in the chain base
-  double d3{0.0};  ///< m
-  double a3{0.0};  ///< m
-  double a4{0.0};  ///< m
-  double d5{0.0};  ///< m
-  double a6{0.0};  ///< m
-  twin::Pose X_7_tool{twin::Pose::Identity()};  ///< the tool in the link-7 frame
+  double d3{0.0};                                    ///< m
+  double a3{0.0};                                    ///< m
+  double a4{0.0};                                    ///< m
+  double d5{0.0};                                    ///< m
+  double a6{0.0};                                    ///< m
+  twin::Pose X_7_tool{twin::Pose::Identity()};       ///< the tool in the link-7 frame
 };
 
 /// The geometry when `model` is Panda-class within `tolerance` (m and rad on
 /// each fixed joint transform, unitless on axes), else std::nullopt with the
 /// reason in *why (when given).
-[[nodiscard]] std::optional<PandaGeometry> detectPandaClass(const RobotModel& model,
-                                                            double tolerance = 1e-9,
+[[nodiscard]] std::optional<PandaGeometry> detectPandaClass(const RobotModel& model, double tolerance = 1e-9,
                                                             std::string* why = nullptr);
 
 /// Up to 8 solutions for one q7.
@@ -92,11 +91,11 @@ class PandaIk {
   const RobotModel& model_;
   PandaGeometry geometry_;
   PandaIkOptions options_;
-  Eigen::Matrix3d R_3_4pre_;   ///< rotation of joint 4's fixed origin (α3)
-  Eigen::Vector3d t_3_4_;      ///< translation of joint 4's origin in frame 3
-  Eigen::Vector3d t_4_5_;      ///< translation of joint 5's origin in frame 4
-  Eigen::Vector3d z5_in_4pre_; ///< joint 5's axis in joint 4's frame before Rz(q4)
-  twin::Pose X_6_7pre_;        ///< joint 7's fixed origin in frame 6
+  Eigen::Matrix3d R_3_4pre_;    ///< rotation of joint 4's fixed origin (α3)
+  Eigen::Vector3d t_3_4_;       ///< translation of joint 4's origin in frame 3
+  Eigen::Vector3d t_4_5_;       ///< translation of joint 5's origin in frame 4
+  Eigen::Vector3d z5_in_4pre_;  ///< joint 5's axis in joint 4's frame before Rz(q4)
+  twin::Pose X_6_7pre_;         ///< joint 7's fixed origin in frame 6
   twin::Pose X_7_tool_inv_;
   twin::Pose X_joint1_base_;
 };

@@ -33,7 +33,7 @@ enum class SearchMode {
 };
 
 struct PlannerOptions {
-  IkOptions ik;               ///< time_budget_s is forced to 0 for determinism
+  IkOptions ik;  ///< time_budget_s is forced to 0 for determinism
   JointPathOptions path;
   GripperGeometry gripper;
   GraspOptions grasps;
@@ -49,7 +49,7 @@ struct PlannerOptions {
 };
 
 struct TaskRequest {
-  std::string task;     ///< "make_accessible", "pregrasp_rotate", "place", "hide", "show" or "give"
+  std::string task;  ///< "make_accessible", "pregrasp_rotate", "place", "hide", "show" or "give"
   std::string object;
   std::string human;
   std::string support;  ///< place: the target support

@@ -38,7 +38,7 @@ namespace tandem::planner {
 /// The object stands on its support and may only turn about the vertical
 /// (−gravity, PregraspOptions::gravity) through a pivot.
 struct PivotSetup {
-  twin::Pose X_base_object{twin::Pose::Identity()};  ///< object pose at rotation angle 0, chain base frame
+  twin::Pose X_base_object{twin::Pose::Identity()};     ///< object pose at rotation angle 0, chain base frame
   Eigen::Vector3d pivot_base{Eigen::Vector3d::Zero()};  ///< a point on the vertical rotation axis, chain base frame, m
   std::vector<twin::Pose> handle_grasps;  ///< admissible X_object_tool grasps (tool = the model's tool frame)
   double object_mass{1.0};                ///< kg
@@ -59,14 +59,14 @@ struct PostureCost {
 /// Direct grasping (no rotation) is angle_min = angle_max = 0.
 struct PregraspOptions {
   double angle_step{10.0 * std::numbers::pi / 180.0};  ///< rad, spacing of the sampled object angles (> 0)
-  double angle_min{-std::numbers::pi};  ///< rad, the object angle range [angle_min, angle_max]
-  double angle_max{std::numbers::pi};   ///< rad; a full turn samples −π but not +π twice
-  double redundancy_step{0.05};         ///< rad, spacing of the redundancy sweep (> 0)
+  double angle_min{-std::numbers::pi};                 ///< rad, the object angle range [angle_min, angle_max]
+  double angle_max{std::numbers::pi};                  ///< rad; a full turn samples −π but not +π twice
+  double redundancy_step{0.05};                        ///< rad, spacing of the redundancy sweep (> 0)
   PostureCost cost;
-  int max_steps{100};          ///< accepted gradient steps at most (≥ 0; 0 = no refinement)
-  double initial_step{0.1};    ///< rad, first trial step length in the 2-D subspace (> 0)
-  double max_step{0.4};        ///< rad, the step length never grows beyond this
-  double min_step{1e-4};       ///< rad, the search stops when halving goes below this
+  int max_steps{100};            ///< accepted gradient steps at most (≥ 0; 0 = no refinement)
+  double initial_step{0.1};      ///< rad, first trial step length in the 2-D subspace (> 0)
+  double max_step{0.4};          ///< rad, the step length never grows beyond this
+  double min_step{1e-4};         ///< rad, the search stops when halving goes below this
   double difference_step{1e-5};  ///< rad, finite-difference step of the IK map (> 0)
   /// Cost units (kg or N·m): the search stops after an accepted step that
   /// improves the cost by less than this.
@@ -84,10 +84,10 @@ struct PregraspOptions {
 /// One grasping posture: (q, object_angle) with the object held by
 /// handle_grasps[grasp_index].
 struct GraspingPosture {
-  double object_angle{0.0};    ///< rad about the vertical, from the initial pose
-  double redundancy{0.0};      ///< the arm's redundancy parameter (q7 for Panda-class), rad
-  std::size_t grasp_index{0};  ///< into PivotSetup::handle_grasps
-  Eigen::VectorXd q;           ///< the full arm posture, dim dof
+  double object_angle{0.0};       ///< rad about the vertical, from the initial pose
+  double redundancy{0.0};         ///< the arm's redundancy parameter (q7 for Panda-class), rad
+  std::size_t grasp_index{0};     ///< into PivotSetup::handle_grasps
+  Eigen::VectorXd q;              ///< the full arm posture, dim dof
   double payload_margin_kg{0.0};  ///< payload capacity at the object's COM minus its mass, kg
   int limiting_joint{-1};         ///< q index of the joint that sets the margin
   double cost{0.0};               ///< lower is better (see PostureCostKind)
@@ -121,8 +121,7 @@ using PostureFilter = std::function<bool(const Eigen::VectorXd&)>;
 /// optimizePregraspPosture) or a wrong-sized q.
 [[nodiscard]] std::optional<GraspingPosture> evaluateGraspingPosture(const PandaIk& ik, const PivotSetup& setup,
                                                                      const PregraspOptions& options, double angle,
-                                                                     std::size_t grasp_index,
-                                                                     const Eigen::VectorXd& q);
+                                                                     std::size_t grasp_index, const Eigen::VectorXd& q);
 
 /// The global selection: the best posture (lowest cost) of each sampled angle
 /// that has one, sorted by cost ascending (ties by angle). Empty when no

@@ -16,7 +16,7 @@ struct ScenePivotSetup {
   PivotSetup setup;
   /// setup.handle_grasps[i] is grasps[grasp_ids[i]] of the grasps given.
   std::vector<std::size_t> grasp_ids;
-  twin::Pose X_W_base{twin::Pose::Identity()};  ///< the arm chain's base link in the world, initial joints
+  twin::Pose X_W_base{twin::Pose::Identity()};      ///< the arm chain's base link in the world, initial joints
   Eigen::Vector3d gravity_base{standardGravity()};  ///< world gravity (0, 0, −9.81) in the chain base frame, m/s²
 };
 

@@ -35,8 +35,8 @@ struct RobotData {
   Eigen::Matrix3Xd origin;              ///< a point on the axis of joint s (its joint frame origin), m
   Eigen::Matrix3Xd com;                 ///< COM of body s, m
   twin::Pose X_base_tool{twin::Pose::Identity()};
-  Jacobian J;                           ///< 6×dof geometric Jacobian of the tool frame
-  Eigen::VectorXd q;                    ///< the configuration the fields above belong to
+  Jacobian J;         ///< 6×dof geometric Jacobian of the tool frame
+  Eigen::VectorXd q;  ///< the configuration the fields above belong to
 };
 
 class RobotModel {
@@ -50,8 +50,8 @@ class RobotModel {
   /// Throws std::invalid_argument (naming the links or joints) for the same
   /// cases as KinematicChain: unknown links, base not an ancestor of tip, or
   /// a floating/planar joint on the chain.
-  RobotModel(const twin::RobotDescription& robot, const std::string& base_link,
-             const std::string& tip_link, const twin::Pose& X_tip_tool = twin::Pose::Identity());
+  RobotModel(const twin::RobotDescription& robot, const std::string& base_link, const std::string& tip_link,
+             const twin::Pose& X_tip_tool = twin::Pose::Identity());
 
   /// The kinematic chain (FK and Jacobian) this model is built on.
   [[nodiscard]] const KinematicChain& chain() const { return chain_; }

@@ -76,8 +76,7 @@ struct StablePlacement {
 
 /// The footprint of `p` turned by `yaw` (rad) about the vertical and then
 /// moved so the COM's projection lands at `xy` (m), in the frame of `xy`.
-[[nodiscard]] std::vector<Eigen::Vector2d> footprintAt(const StablePlacement& p, double yaw,
-                                                       const Eigen::Vector2d& xy);
+[[nodiscard]] std::vector<Eigen::Vector2d> footprintAt(const StablePlacement& p, double yaw, const Eigen::Vector2d& xy);
 
 /// Whether every point of a convex footprint (xy, m) lies inside the convex
 /// `support_polygon` (xy, m, either winding) and at least `margin` (m) from

@@ -25,20 +25,20 @@ struct MotionParams {
   /// JointPathOptions::max_check_step apart per joint) cannot reach an
   /// obstacle; an end that is itself closer is planned at contact (0).
   double path_clearance{0.01};
-  int path_max_iterations{3000};   ///< RRTConnect iterations per free-space path
+  int path_max_iterations{3000};      ///< RRTConnect iterations per free-space path
   int collision_free_ik_attempts{4};  ///< IK solver calls per configuration before a collision rejects it
 };
 
 /// make_accessible (Pandey et al. 2012, §IV): on a support, visible and
 /// reachable by the human with the least effort, top kept upright.
 struct MakeAccessibleParams {
-  double grid_step{0.04};           ///< m: spacing of candidate places on support tops
-  double edge_margin{0.02};         ///< m: footprint to the support's edge
-  double min_clearance{0.05};       ///< m: surface distance to every other object
+  double grid_step{0.04};                         ///< m: spacing of candidate places on support tops
+  double edge_margin{0.02};                       ///< m: footprint to the support's edge
+  double min_clearance{0.05};                     ///< m: surface distance to every other object
   double max_upright_error{10.0 * M_PI / 180.0};  ///< rad: top vector vs world up
-  double yaw_step{M_PI / 4.0};      ///< rad: turns of each stable placement about the vertical
-  double drop_height{0.002};        ///< m: the object is released this far above the top
-  std::size_t max_triplets{60};     ///< ⟨place, orientation⟩ pairs tried with IK, best first
+  double yaw_step{M_PI / 4.0};                    ///< rad: turns of each stable placement about the vertical
+  double drop_height{0.002};                      ///< m: the object is released this far above the top
+  std::size_t max_triplets{60};                   ///< ⟨place, orientation⟩ pairs tried with IK, best first
   /// m: how far the released object may move while physics settles it at
   /// its placement (the `settle` stage); the sequencer's postcondition default.
   double max_settle_motion{0.01};
@@ -50,12 +50,12 @@ struct MakeAccessibleParams {
 /// axis-aligned region of its top (world xy, m), top kept upright. No human
 /// is involved, so the hierarchy has one level ("none").
 struct PlaceParams {
-  double grid_step{0.04};           ///< m: spacing of candidate places on the support's top
-  double edge_margin{0.02};         ///< m: footprint to the support's edge
-  double min_clearance{0.03};       ///< m: surface distance to every other object
+  double grid_step{0.04};                         ///< m: spacing of candidate places on the support's top
+  double edge_margin{0.02};                       ///< m: footprint to the support's edge
+  double min_clearance{0.03};                     ///< m: surface distance to every other object
   double max_upright_error{10.0 * M_PI / 180.0};  ///< rad: top vector vs world up
-  double yaw_step{M_PI / 4.0};      ///< rad: turns of each stable placement about the vertical
-  double drop_height{0.002};        ///< m: the object is released this far above the top
+  double yaw_step{M_PI / 4.0};                    ///< rad: turns of each stable placement about the vertical
+  double drop_height{0.002};                      ///< m: the object is released this far above the top
   /// true: the `upright` constraint may be dropped when no upright placement
   /// fits (the plan's `relaxed` then lists it).
   bool relax_upright{false};
@@ -80,10 +80,10 @@ struct PregraspRotateParams {
   // Which gripper grasps are on the handle: at least handle_min_radius from
   // the pivot axis, within handle_half_angle of the side opposite the
   // object's front (V_F), seen from above.
-  double handle_min_radius{0.12};             ///< m
+  double handle_min_radius{0.12};                 ///< m
   double handle_half_angle{60.0 * M_PI / 180.0};  ///< rad
   // The motion.
-  double pivot_step{M_PI / 180.0};  ///< rad of object angle between pivot IK points
+  double pivot_step{M_PI / 180.0};   ///< rad of object angle between pivot IK points
   double pivot_velocity_scale{0.2};  ///< fraction of the joint velocity limits while pivoting
   double lift_off_height{0.03};      ///< m: the vertical lift-off checked at the grasping posture
   /// Grasping postures (best per sampled angle, best first) refined and
@@ -95,9 +95,8 @@ struct PregraspRotateParams {
   // the pivot where the object stands, another grasp turns it first.
   std::size_t max_turns{3};            ///< turns (regrasps) of the turning grasp at most, each an equal share
   std::size_t max_turning_grasps{12};  ///< turning grasps tried per turn, best score first
-  MotionParams motion;               ///< approach distance, speeds, clearances
+  MotionParams motion;                 ///< approach distance, speeds, clearances
 };
-
 
 /// show (Pandey et al. 2012, §IV "Show an object", §V Fig. 7): hold the
 /// object up in space in front of the human, not placed: its front towards
@@ -117,19 +116,19 @@ struct ShowParams {
   double max_top_angle{60.0 * M_PI / 180.0};    ///< rad: θ of the object (§IV)
   double max_wrist_angle{75.0 * M_PI / 180.0};  ///< rad: Φ and θ of the wrist (§IV, ±75°)
   double min_visible_fraction{0.9};             ///< the show band's lower end (issue 5)
-  double grid_step{0.05};       ///< m: spacing of the hold points
+  double grid_step{0.05};                       ///< m: spacing of the hold points
   /// m: the preferred eye-to-object distance; points are ranked by their angle
   /// off the eye's optical axis (rad) plus their distance from this (m, 1 m ~ 1 rad).
   double hold_distance{0.55};
-  double min_distance{0.35};    ///< m: hold points at least this far in front of the eye (eye x)
-  double max_distance{0.80};    ///< m: and at most this far
-  double half_width{0.30};      ///< m: to either side of the eye (eye y)
-  double below_eye{0.45};       ///< m: down to this far below the eye (about chest height)
-  double above_eye{0.05};       ///< m: up to this far above it
+  double min_distance{0.35};  ///< m: hold points at least this far in front of the eye (eye x)
+  double max_distance{0.80};  ///< m: and at most this far
+  double half_width{0.30};    ///< m: to either side of the eye (eye y)
+  double below_eye{0.45};     ///< m: down to this far below the eye (about chest height)
+  double above_eye{0.05};     ///< m: up to this far above it
   /// m: hold points farther than this from the arm's base link are out of the
   /// robot's reach (Franka Emika Panda datasheet: 855 mm maximum reach).
   double robot_reach{0.855};
-  std::size_t max_places{10};   ///< hold points tried per effort level, best ranked first
+  std::size_t max_places{10};  ///< hold points tried per effort level, best ranked first
   /// Orientations in space tried per hold point, the best aligned (Φ + θ
   /// least) first; bounds the search when nothing is feasible.
   std::size_t max_orientations{10};
@@ -188,12 +187,12 @@ struct HideParams {
   /// (the paper leaves the level to the task); a higher level also hides it
   /// from the head's, torso's, ... reorientations (the levels nest).
   EffortLevel effort{EffortLevel::none};
-  double grid_step{0.04};           ///< m: spacing of candidate places on support tops
-  double edge_margin{0.02};         ///< m: footprint to the support's edge
-  double min_clearance{0.03};       ///< m: surface distance to every other object
+  double grid_step{0.04};                         ///< m: spacing of candidate places on support tops
+  double edge_margin{0.02};                       ///< m: footprint to the support's edge
+  double min_clearance{0.03};                     ///< m: surface distance to every other object
   double max_upright_error{10.0 * M_PI / 180.0};  ///< rad: top vector vs world up, for `upright`
-  double yaw_step{M_PI / 4.0};      ///< rad: turns of each stable placement about the vertical
-  double drop_height{0.002};        ///< m: the object is released this far above the top
+  double yaw_step{M_PI / 4.0};                    ///< rad: turns of each stable placement about the vertical
+  double drop_height{0.002};                      ///< m: the object is released this far above the top
   /// The largest visible fraction from the human's eye (rendered, the
   /// Mightability map checks only the centre-of-mass cell): the hide band's
   /// maximum (VisibleFractionBands::hide).

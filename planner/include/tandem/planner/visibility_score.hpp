@@ -47,8 +47,8 @@ struct VisibilityScore {
 
 /// The object to score.
 struct VisibilityTarget {
-  twin::MeshPtr mesh;         ///< object frame, m
-  std::uint32_t draw_id{0};   ///< its id in the scene's draw list; non-zero
+  twin::MeshPtr mesh;        ///< object frame, m
+  std::uint32_t draw_id{0};  ///< its id in the scene's draw list; non-zero
 };
 
 /// The target for the scene's object `object`, with the id World::drawList()
@@ -78,8 +78,7 @@ class VisibilityScorer {
   /// std::invalid_argument for a target without a mesh, a zero draw_id or an
   /// invalid camera.
   [[nodiscard]] std::vector<VisibilityScore> score(const VisibilityTarget& object,
-                                                   const std::vector<twin::Pose>& X_W_object,
-                                                   const twin::Camera& eye);
+                                                   const std::vector<twin::Pose>& X_W_object, const twin::Camera& eye);
   /// One candidate; see the batched overload (which is cheaper per pose).
   [[nodiscard]] VisibilityScore score(const VisibilityTarget& object, const twin::Pose& X_W_object,
                                       const twin::Camera& eye);

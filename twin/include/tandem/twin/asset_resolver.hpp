@@ -25,8 +25,7 @@ class AssetResolver {
 
   /// The existing file `uri` refers to, or nullopt. `referrer_dir` is the
   /// directory of the file that names the URI (may be empty).
-  [[nodiscard]] std::optional<std::string> resolve(const std::string& uri,
-                                                   const std::string& referrer_dir) const;
+  [[nodiscard]] std::optional<std::string> resolve(const std::string& uri, const std::string& referrer_dir) const;
 
  private:
   std::vector<std::string> dirs_;

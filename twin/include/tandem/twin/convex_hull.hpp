@@ -30,8 +30,7 @@ struct ConvexHull {
 /// `coplanar_distance` (m) are merged into one face. A degenerate set
 /// (fewer than 4 non-coplanar points) gives a hull with volume 0 and no faces.
 [[nodiscard]] ConvexHull computeConvexHull(const std::vector<Eigen::Vector3d>& points,
-                                           double coplanar_tolerance_rad = 0.02,
-                                           double coplanar_distance = 1e-4);
+                                           double coplanar_tolerance_rad = 0.02, double coplanar_distance = 1e-4);
 
 struct HullFaceSubset;
 

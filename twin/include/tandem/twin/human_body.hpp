@@ -27,14 +27,13 @@ struct Anthropometry {
 
 /// The frames and sizes derived for one person.
 struct HumanFrames {
-  Pose X_W_eye{Pose::Identity()};  ///< between the eyes; x forward, z up
+  Pose X_W_eye{Pose::Identity()};            ///< between the eyes; x forward, z up
   std::array<Eigen::Vector3d, 2> shoulders;  ///< world, m: [left, right]
-  double arm_length{0.0};  ///< m, shoulder to the centre of the grasping hand
-  double seat_height{0.0};  ///< m above the floor; 0 when standing
+  double arm_length{0.0};                    ///< m, shoulder to the centre of the grasping hand
+  double seat_height{0.0};                   ///< m above the floor; 0 when standing
 };
 
-[[nodiscard]] HumanFrames humanFrames(const HumanSpec& human,
-                                      const Anthropometry& table = Anthropometry{});
+[[nodiscard]] HumanFrames humanFrames(const HumanSpec& human, const Anthropometry& table = Anthropometry{});
 
 /// Body primitives (head, torso, upper arms, thighs, legs, and a chair when
 /// seated) in the human's frame: geometry[i].origin is X_human_shape.

@@ -24,11 +24,11 @@ using MeshPtr = std::shared_ptr<const TriangleMesh>;
 struct Shape {
   enum class Kind { box, cylinder, sphere, mesh };
   Kind kind{Kind::box};
-  Eigen::Vector3d box_size{Eigen::Vector3d::Zero()};  ///< full extents (m), box only
-  double radius{0.0};                                  ///< m, cylinder and sphere
-  double length{0.0};                                  ///< m, cylinder, along its z axis
-  MeshPtr mesh;                                        ///< mesh only
-  Eigen::Vector3d mesh_scale{Eigen::Vector3d::Ones()}; ///< per-axis scale applied to mesh
+  Eigen::Vector3d box_size{Eigen::Vector3d::Zero()};    ///< full extents (m), box only
+  double radius{0.0};                                   ///< m, cylinder and sphere
+  double length{0.0};                                   ///< m, cylinder, along its z axis
+  MeshPtr mesh;                                         ///< mesh only
+  Eigen::Vector3d mesh_scale{Eigen::Vector3d::Ones()};  ///< per-axis scale applied to mesh
 
   static Shape box(const Eigen::Vector3d& size);
   static Shape cylinder(double radius, double length);

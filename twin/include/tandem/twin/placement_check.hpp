@@ -10,16 +10,16 @@
 namespace tandem::twin {
 
 struct PlacementCheckOptions {
-  SettleOptions settle{};         ///< how long and how still (see World::settle)
+  SettleOptions settle{};          ///< how long and how still (see World::settle)
   double max_displacement{0.005};  ///< m: the object moved less than this to count as stayed
   double max_rotation{0.05};       ///< rad: and turned less than this
 };
 
 struct PlacementCheck {
-  double displacement{0.0};  ///< m, from X_W_object to where it came to rest
-  double rotation{0.0};      ///< rad, rotation angle from X_W_object to the rest pose
-  bool at_rest{false};       ///< every object stopped within settle.max_time
-  bool stayed{false};        ///< at_rest and both thresholds held
+  double displacement{0.0};            ///< m, from X_W_object to where it came to rest
+  double rotation{0.0};                ///< rad, rotation angle from X_W_object to the rest pose
+  bool at_rest{false};                 ///< every object stopped within settle.max_time
+  bool stayed{false};                  ///< at_rest and both thresholds held
   Pose X_W_settled{Pose::Identity()};  ///< the object's pose after the settle
 };
 
@@ -28,7 +28,6 @@ struct PlacementCheck {
 /// settle too but do not count. Throws std::invalid_argument for an unknown
 /// object or negative thresholds.
 [[nodiscard]] PlacementCheck verifyPlacementBySettle(const World& world, const std::string& object,
-                                                     const Pose& X_W_object,
-                                                     const PlacementCheckOptions& options = {});
+                                                     const Pose& X_W_object, const PlacementCheckOptions& options = {});
 
 }  // namespace tandem::twin

@@ -16,10 +16,10 @@ namespace tandem::twin {
 struct Camera {
   Pose X_W_camera{Pose::Identity()};
   double vertical_fov{1.0471975511965976};  ///< rad (60°)
-  int width{640};    ///< px
-  int height{480};   ///< px
-  double near_plane{0.02};  ///< m
-  double far_plane{30.0};   ///< m
+  int width{640};                           ///< px
+  int height{480};                          ///< px
+  double near_plane{0.02};                  ///< m
+  double far_plane{30.0};                   ///< m
 };
 
 struct ColorImage {
@@ -103,8 +103,8 @@ class Renderer {
 };
 
 /// A camera looking from `eye` at `target`, z up.
-[[nodiscard]] Camera lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
-                            int width = 640, int height = 480);
+[[nodiscard]] Camera lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, int width = 640,
+                            int height = 480);
 
 /// Writes an 8-bit RGB PNG. Throws std::runtime_error naming the path when the
 /// file cannot be written; never leaves a partial file at `path`.

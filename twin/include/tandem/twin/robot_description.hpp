@@ -9,9 +9,9 @@
 namespace tandem::twin {
 
 struct Inertial {
-  double mass{0.0};                                     ///< kg
-  Pose origin{Pose::Identity()};                        ///< X_link_com; inertia axes
-  Eigen::Matrix3d inertia{Eigen::Matrix3d::Zero()};     ///< kg·m^2 about the COM, in origin axes
+  double mass{0.0};                                  ///< kg
+  Pose origin{Pose::Identity()};                     ///< X_link_com; inertia axes
+  Eigen::Matrix3d inertia{Eigen::Matrix3d::Zero()};  ///< kg·m^2 about the COM, in origin axes
 };
 
 struct Link {
@@ -41,14 +41,13 @@ struct Joint {
   JointType type{JointType::fixed};
   std::string parent_link;
   std::string child_link;
-  Pose origin{Pose::Identity()};                 ///< X_parent_joint, the joint frame at q = 0
+  Pose origin{Pose::Identity()};                   ///< X_parent_joint, the joint frame at q = 0
   Eigen::Vector3d axis{Eigen::Vector3d::UnitZ()};  ///< unit, in the joint frame
   JointLimits limits;
   std::optional<Mimic> mimic;
 
   [[nodiscard]] bool movable() const {
-    return type == JointType::revolute || type == JointType::continuous ||
-           type == JointType::prismatic;
+    return type == JointType::revolute || type == JointType::continuous || type == JointType::prismatic;
   }
 };
 
@@ -70,8 +69,7 @@ struct RobotDescription {
 /// Poses of every link in the world, X_W_link, for joint positions `q`
 /// (missing joints are taken at 0, mimic joints follow their leader) and the
 /// base pose X_W_root.
-[[nodiscard]] std::map<std::string, Pose> linkPoses(const RobotDescription& robot,
-                                                    const JointPositions& q,
+[[nodiscard]] std::map<std::string, Pose> linkPoses(const RobotDescription& robot, const JointPositions& q,
                                                     const Pose& X_W_root);
 
 /// The motion of joint `j` at position `value`: X_jointframe_child.

@@ -46,9 +46,9 @@ struct StepSpec {
   /// fallback: steps tried in order when this one fails; the first that
   /// succeeds counts. Their own on_failure is abort (the next fallback) or retry.
   std::vector<StepSpec> fallback;
-  std::map<std::string, StepParam> params;  ///< task parameter overrides (SI units)
+  std::map<std::string, StepParam> params;    ///< task parameter overrides (SI units)
   std::optional<PregraspInsertion> pregrasp;  ///< transport steps only
-  int line{0};          ///< line of the step in the scenario file
+  int line{0};                                ///< line of the step in the scenario file
 };
 
 /// A human's effort to see (Pandey et al. 2012, §III-E), least first: the
@@ -61,8 +61,8 @@ inline constexpr double kDefaultMaxFaceAngle = 60.0 * std::numbers::pi / 180.0;
 /// What must hold for one object once the sequence has run.
 struct ObjectExpectation {
   std::string object;
-  std::string on_support;     ///< a support or object name, "any", or empty (unchecked)
-  std::string reachable_by;   ///< a human: within arm length of a shoulder; empty = unchecked
+  std::string on_support;                   ///< a support or object name, "any", or empty (unchecked)
+  std::string reachable_by;                 ///< a human: within arm length of a shoulder; empty = unchecked
   std::optional<double> min_clearance;      ///< m, surface distance to every other object
   std::optional<double> max_settle_motion;  ///< m, motion during the final settle
   /// rad: after each pregrasp_rotate of the object, its observed turn about

@@ -18,10 +18,10 @@ struct GripperSpec {
 struct RobotSpec {
   std::string urdf_path;  ///< as resolved on disk
   std::shared_ptr<const RobotDescription> description;
-  Pose base_pose{Pose::Identity()};  ///< X_W_root
-  JointPositions initial_joints;     ///< active joints; missing ones start at 0
-  std::string arm_base_link;         ///< the chain the planner uses for IK starts here
-  std::string arm_tip_link;          ///< ... and ends here
+  Pose base_pose{Pose::Identity()};    ///< X_W_root
+  JointPositions initial_joints;       ///< active joints; missing ones start at 0
+  std::string arm_base_link;           ///< the chain the planner uses for IK starts here
+  std::string arm_tip_link;            ///< ... and ends here
   Pose tool_offset{Pose::Identity()};  ///< X_tip_tool: the grasp frame (TCP), z = approach
   GripperSpec gripper;
 };
@@ -34,15 +34,15 @@ struct HumanSpec {
   std::string name;
   Pose pose{Pose::Identity()};  ///< X_W_human
   Posture posture{Posture::sitting};
-  double stature{1.70};          ///< m, standing height
-  double eye_pitch{0.0};         ///< rad, positive looks down
+  double stature{1.70};   ///< m, standing height
+  double eye_pitch{0.0};  ///< rad, positive looks down
   Rgba rgba{0.85f, 0.65f, 0.50f, 1.0f};
 };
 
 /// A fixed body with usable planar tops: a table, a box, a shelf.
 struct SupportSpec {
   std::string name;
-  Geometry geometry;  ///< origin is X_support_shape (usually identity)
+  Geometry geometry;            ///< origin is X_support_shape (usually identity)
   Pose pose{Pose::Identity()};  ///< X_W_support
 };
 
@@ -50,12 +50,12 @@ struct SupportSpec {
 struct ObjectSpec {
   std::string name;
   std::string mesh_path;
-  MeshPtr mesh;                   ///< in the object frame, m
-  double mass{0.2};               ///< kg
-  Eigen::Vector3d com{Eigen::Vector3d::Zero()};  ///< object frame, m
+  MeshPtr mesh;                                     ///< in the object frame, m
+  double mass{0.2};                                 ///< kg
+  Eigen::Vector3d com{Eigen::Vector3d::Zero()};     ///< object frame, m
   Eigen::Vector3d front{Eigen::Vector3d::UnitX()};  ///< V_F, unit, object frame
   Eigen::Vector3d top{Eigen::Vector3d::UnitZ()};    ///< V_T, unit, object frame
-  Pose pose{Pose::Identity()};    ///< X_W_object
+  Pose pose{Pose::Identity()};                      ///< X_W_object
   Rgba rgba{0.8f, 0.3f, 0.2f, 1.0f};
 };
 

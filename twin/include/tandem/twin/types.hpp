@@ -17,8 +17,7 @@ using JointPositions = std::map<std::string, double>;
 using Rgba = Eigen::Vector4f;
 
 /// Builds a pose from a translation (m) and a unit quaternion.
-inline Pose makePose(const Eigen::Vector3d& xyz,
-                     const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity()) {
+inline Pose makePose(const Eigen::Vector3d& xyz, const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity()) {
   Pose X = Pose::Identity();
   X.linear() = q.normalized().toRotationMatrix();
   X.translation() = xyz;

@@ -11,9 +11,9 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
-#include <utility>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tandem::twin {
@@ -26,16 +26,16 @@ std::string objectBody(const std::string& name);
 std::string humanBody(const std::string& name);
 
 struct WorldOptions {
-  double gravity{9.81};          ///< m/s^2, along −z
+  double gravity{9.81};           ///< m/s^2, along −z
   double time_step{1.0 / 240.0};  ///< s, physics step used by settle()
-  double friction{0.8};          ///< Coulomb coefficient for every body
+  double friction{0.8};           ///< Coulomb coefficient for every body
   double restitution{0.0};
 };
 
 struct Contact {
   std::string body_a;
   std::string body_b;
-  double distance{0.0};  ///< m, negative when penetrating
+  double distance{0.0};                                 ///< m, negative when penetrating
   Eigen::Vector3d point_on_a{Eigen::Vector3d::Zero()};  ///< world
 };
 
@@ -47,15 +47,15 @@ struct RayHit {
 };
 
 struct SettleOptions {
-  double max_time{3.0};           ///< s of simulated time before giving up
-  double min_time{0.25};          ///< s simulated before rest is tested
-  double linear_speed_tol{2e-3};  ///< m/s: below this an object is at rest
-  double angular_speed_tol{2e-2}; ///< rad/s
+  double max_time{3.0};            ///< s of simulated time before giving up
+  double min_time{0.25};           ///< s simulated before rest is tested
+  double linear_speed_tol{2e-3};   ///< m/s: below this an object is at rest
+  double angular_speed_tol{2e-2};  ///< rad/s
 };
 
 struct SettleReport {
   bool at_rest{false};
-  double simulated_time{0.0};  ///< s
+  double simulated_time{0.0};                  ///< s
   std::map<std::string, double> displacement;  ///< object → m moved during the settle
   std::map<std::string, double> rotation;      ///< object → rad turned during the settle
 };
@@ -76,9 +76,9 @@ struct PhysicalHoldOptions {
   /// held across is mostly form-closed; 10 N·m is a modelling choice of the
   /// twin, not a datasheet figure.
   double max_torque{10.0};
-  double slip_distance{0.01};   ///< m: object origin farther than this from the grasp = slipped
-  double slip_angle{0.1};       ///< rad: object orientation farther than this from the grasp = slipped
-  double tip_angle{0.35};       ///< rad: the object's top vector tilted more than this from its start = tipped
+  double slip_distance{0.01};  ///< m: object origin farther than this from the grasp = slipped
+  double slip_angle{0.1};      ///< rad: object orientation farther than this from the grasp = slipped
+  double tip_angle{0.35};      ///< rad: the object's top vector tilted more than this from its start = tipped
 };
 
 /// Where the physically held object is relative to its grasp.
@@ -105,8 +105,8 @@ struct Snapshot {
 /// A usable planar top of a support (or of an object, later): the upward
 /// facing face of its convex hull, in world coordinates.
 struct SupportTop {
-  std::string body;     ///< "support/<name>"
-  double z{0.0};        ///< m, height of the plane
+  std::string body;                      ///< "support/<name>"
+  double z{0.0};                         ///< m, height of the plane
   std::vector<Eigen::Vector2d> polygon;  ///< convex, counter-clockwise, world xy (m)
 };
 
@@ -153,21 +153,17 @@ class World {
   /// checked against the world. Pairs closer than `margin` (m) count, so a
   /// negative margin tolerates that much penetration. Bodies in `ignore` are
   /// skipped (e.g. the support a grasped object leaves during a lift).
-  [[nodiscard]] std::vector<Contact> robotContacts(double margin = 0.0,
-                                                   const std::set<std::string>& ignore = {}) const;
-  [[nodiscard]] bool robotInCollision(double margin = 0.0,
-                                      const std::set<std::string>& ignore = {}) const {
+  [[nodiscard]] std::vector<Contact> robotContacts(double margin = 0.0, const std::set<std::string>& ignore = {}) const;
+  [[nodiscard]] bool robotInCollision(double margin = 0.0, const std::set<std::string>& ignore = {}) const {
     return !robotContacts(margin, ignore).empty();
   }
   /// Contacts of one object with every other body within `margin` (m).
-  [[nodiscard]] std::vector<Contact> objectContacts(const std::string& object,
-                                                    double margin = 0.0,
+  [[nodiscard]] std::vector<Contact> objectContacts(const std::string& object, double margin = 0.0,
                                                     const std::set<std::string>& ignore = {}) const;
   /// Surface distance between two bodies' collision shapes (m), negative
   /// when they overlap, and `max_distance` when they are farther apart than
   /// that. Bodies are named as robotBody() etc.; throws for an unknown name.
-  [[nodiscard]] double distance(const std::string& body_a, const std::string& body_b,
-                                double max_distance = 1.0) const;
+  [[nodiscard]] double distance(const std::string& body_a, const std::string& body_b, double max_distance = 1.0) const;
   /// First body hit on the segment from→to, skipping the bodies in `ignore`.
   [[nodiscard]] RayHit castRay(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                                const std::set<std::string>& ignore = {}) const;
@@ -180,8 +176,7 @@ class World {
   [[nodiscard]] std::vector<SupportTop> supportTops() const;
   /// The support top an object rests on (within `tolerance` m of the plane,
   /// its lowest point over the polygon), if any.
-  [[nodiscard]] std::optional<SupportTop> restingOn(const std::string& object,
-                                                    double tolerance = 0.01) const;
+  [[nodiscard]] std::optional<SupportTop> restingOn(const std::string& object, double tolerance = 0.01) const;
   /// World-z of the lowest point of the object's collision hull.
   [[nodiscard]] double objectBottomZ(const std::string& object) const;
 
