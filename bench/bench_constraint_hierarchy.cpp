@@ -14,8 +14,8 @@
 //                           (flat / hierarchy) and check_ratio (expensive checks,
 //                           flat / hierarchy); errors if the answers differ
 // Report medians (--benchmark_repetitions=N --benchmark_report_aggregates_only).
-#include <tandem/planner/constraint_hierarchy.hpp>
-#include <tandem/planner/flat_search.hpp>
+#include <tandem/planner/search/constraint_hierarchy.hpp>
+#include <tandem/planner/search/flat_search.hpp>
 
 #include <benchmark/benchmark.h>
 #include <Eigen/Dense>

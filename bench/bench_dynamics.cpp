@@ -3,7 +3,7 @@
 // analytic derivative, the payload margin, and one payload-margin gradient
 // step (margin, analytic gradient and the projected step). Random in-limit
 // configurations from a fixed seed.
-#include <tandem/planner/dynamics.hpp>
+#include <tandem/planner/kinematics/dynamics.hpp>
 #include <tandem/twin/loaders.hpp>
 
 #include <benchmark/benchmark.h>

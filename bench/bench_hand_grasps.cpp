@@ -1,8 +1,8 @@
 // Human-hand grasps and simultaneous (hand-over) pairs on the bottle asset
 // (1344 triangles): each benchmark repeats so the median is reported.
-#include <tandem/planner/gripper_grasps.hpp>
-#include <tandem/planner/human_hand_grasps.hpp>
-#include <tandem/planner/simultaneous_grasps.hpp>
+#include <tandem/planner/object/gripper_grasps.hpp>
+#include <tandem/planner/object/human_hand_grasps.hpp>
+#include <tandem/planner/object/simultaneous_grasps.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/mesh.hpp>
 

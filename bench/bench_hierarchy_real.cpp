@@ -1,5 +1,5 @@
-// The constraint hierarchy against the flat baseline on real tasks (issue 6,
-// "Done when": "the benchmark also runs the hierarchy against the flat
+// The constraint hierarchy against the flat baseline on real tasks (the target,
+// "the benchmark also runs the hierarchy against the flat
 // baseline in the same run. Report the ratio of time and of expensive checks
 // performed; the target is ≥ 5× faster"). Each case is one scenario step,
 // planned by two Planners that differ only in PlannerOptions::search, with
@@ -20,7 +20,7 @@
 // To add a case: append one row to kCases with its scenario, step index and
 // a shrink function setting that task's params.
 #include <tandem/behaviors/task_config.hpp>
-#include <tandem/planner/planner.hpp>
+#include <tandem/planner/tasks/planner.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/world.hpp>
 

@@ -16,10 +16,10 @@
 //   success_rate  fraction of solves within 1e-4 m and 1e-3 rad
 //   in_limits     fraction of solves that are successes and inside the joint limits
 //   mean_us       (10k runs) mean wall time of one solve, µs
-#include <tandem/planner/ik_sweep.hpp>
-#include <tandem/planner/numeric_ik.hpp>
-#include <tandem/planner/panda_ik.hpp>
-#include <tandem/planner/robot_model.hpp>
+#include <tandem/planner/kinematics/ik_sweep.hpp>
+#include <tandem/planner/kinematics/numeric_ik.hpp>
+#include <tandem/planner/kinematics/panda_ik.hpp>
+#include <tandem/planner/kinematics/robot_model.hpp>
 #include <tandem_test/panda_description.hpp>
 
 #include <benchmark/benchmark.h>

@@ -1,7 +1,7 @@
 // The on-disk ObjectKnowledge cache: the cost of a hit (key hash, read,
 // validate, parse) against computing the knowledge, for the asset bottle with
 // the default parameters. Target: a hit in at most 5 ms.
-#include <tandem/planner/knowledge_cache.hpp>
+#include <tandem/planner/object/knowledge_cache.hpp>
 #include <tandem/twin/loaders.hpp>
 
 #include <benchmark/benchmark.h>

@@ -1,7 +1,7 @@
 // Mightability maps on the demo scene (make_accessible_three): a 40³ grid
 // with every effort level for one human, and the incremental update after
 // one object moves (targets: ≤ 30 ms and ≤ 5 ms).
-#include <tandem/planner/mightability_map.hpp>
+#include <tandem/planner/human/mightability_map.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/world.hpp>
 

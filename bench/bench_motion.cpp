@@ -11,10 +11,10 @@
 //                               ≤ 50 ms), success_rate;
 //   BM_CartesianDescent         a 15 cm straight-line descent with IK per 1 cm;
 //   BM_TimeParametrization      a 6-waypoint path, Franka's limits.
-#include <tandem/planner/cartesian_path.hpp>
-#include <tandem/planner/collision_checker.hpp>
-#include <tandem/planner/motion_planner.hpp>
-#include <tandem/planner/time_parametrization.hpp>
+#include <tandem/planner/collision/collision_checker.hpp>
+#include <tandem/planner/motion/cartesian_path.hpp>
+#include <tandem/planner/motion/motion_planner.hpp>
+#include <tandem/planner/motion/time_parametrization.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem_test/motion_fixtures.hpp>
 #include <tandem_test/scene_fixtures.hpp>

@@ -6,7 +6,7 @@
 //                     from a fresh TwinDriver with the handle grasped
 // Report medians (--benchmark_repetitions=N --benchmark_report_aggregates_only).
 #include <tandem/hw/twin_driver.hpp>
-#include <tandem/planner/time_parametrization.hpp>
+#include <tandem/planner/motion/time_parametrization.hpp>
 #include <tandem_test/pivot_fixtures.hpp>
 
 #include <benchmark/benchmark.h>

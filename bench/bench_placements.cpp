@@ -1,8 +1,8 @@
 // Object knowledge cost: the convex hull, the stable placements on a plane
 // and the parallel-jaw grasps of a ~2k-triangle bottle, and the stable
 // placements of a 10k-vertex vase (the size target).
-#include <tandem/planner/gripper_grasps.hpp>
-#include <tandem/planner/stable_placements.hpp>
+#include <tandem/planner/object/gripper_grasps.hpp>
+#include <tandem/planner/object/stable_placements.hpp>
 #include <tandem/twin/convex_hull.hpp>
 #include <tandem_test/mesh_fixtures.hpp>
 

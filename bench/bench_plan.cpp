@@ -4,7 +4,7 @@
 // make_accessible_three.yaml), and place (scenarios/place_on_box.yaml: arg 0
 // the mug onto the box, arg 1 the small box into a region of the table).
 #include <tandem/behaviors/task_config.hpp>
-#include <tandem/planner/planner.hpp>
+#include <tandem/planner/tasks/planner.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/world.hpp>
 

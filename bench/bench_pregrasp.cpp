@@ -5,8 +5,8 @@
 // local refinement (the gradient search in the (q7, object angle) subspace)
 // from the best posture of each sampled angle in turn. No collision filter:
 // these time the optimizer itself.
-#include <tandem/planner/object_knowledge.hpp>
-#include <tandem/planner/pregrasp_setup.hpp>
+#include <tandem/planner/object/object_knowledge.hpp>
+#include <tandem/planner/pregrasp/pregrasp_setup.hpp>
 #include <tandem/twin/loaders.hpp>
 
 #include <benchmark/benchmark.h>

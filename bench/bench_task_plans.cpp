@@ -1,11 +1,11 @@
-// Plan time per task over seeds (issue 6: "the median and p95 plan time per
+// Plan time per task over seeds (the target: "the median and p95 plan time per
 // task, excluding the cached ObjectKnowledge"): each scenario step is planned
 // once to compute and cache its object's knowledge, then once per seed
 // 1…N with a steady clock around Planner::plan. N is 20, or
 // TANDEM_BENCH_PLAN_SEEDS (the ctest smoke run uses 3). Counters: median_ms,
 // p95_ms (nearest rank), max_ms and the fraction of seeds that found a plan.
 #include <tandem/behaviors/task_config.hpp>
-#include <tandem/planner/planner.hpp>
+#include <tandem/planner/tasks/planner.hpp>
 #include <tandem/twin/asset_resolver.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/world.hpp>

@@ -4,7 +4,7 @@
 // IK start, the turning pivot, release, retreat and the free path) before the
 // handle grasp. The difference is the cost of the turning grasp. Object
 // knowledge and the never-colliding pairs are computed once, as in a sweep.
-#include <tandem/planner/planner.hpp>
+#include <tandem/planner/tasks/planner.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/world.hpp>
 

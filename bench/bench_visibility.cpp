@@ -8,7 +8,7 @@
 // (UseRealTime): llvmpipe rasterises on worker threads; the CPU column is
 // the whole process's (MeasureProcessCPUTime), those threads included. The counter
 // ms_per_candidate is the wall time of one batch divided by its size.
-#include <tandem/planner/visibility_score.hpp>
+#include <tandem/planner/human/visibility_score.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/world.hpp>
 

@@ -5,8 +5,8 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 
-#include <tandem/planner/ik_sweep.hpp>
-#include <tandem/planner/robot_model.hpp>
+#include <tandem/planner/kinematics/ik_sweep.hpp>
+#include <tandem/planner/kinematics/robot_model.hpp>
 #include <tandem/twin/input_error.hpp>
 #include <tandem/twin/loaders.hpp>
 

@@ -4,10 +4,10 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 
-#include <tandem/planner/gripper_grasps.hpp>
-#include <tandem/planner/human_hand_grasps.hpp>
-#include <tandem/planner/object_knowledge.hpp>
-#include <tandem/planner/stable_placements.hpp>
+#include <tandem/planner/object/gripper_grasps.hpp>
+#include <tandem/planner/object/human_hand_grasps.hpp>
+#include <tandem/planner/object/object_knowledge.hpp>
+#include <tandem/planner/object/stable_placements.hpp>
 #include <tandem/twin/convex_hull.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/renderer.hpp>

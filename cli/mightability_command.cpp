@@ -5,8 +5,8 @@
 #include "cameras.hpp"
 #include "commands.hpp"
 
-#include <tandem/planner/kinematic_chain.hpp>
-#include <tandem/planner/mightability_map.hpp>
+#include <tandem/planner/human/mightability_map.hpp>
+#include <tandem/planner/kinematics/kinematic_chain.hpp>
 #include <tandem/twin/input_error.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/renderer.hpp>

@@ -6,13 +6,13 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 
-#include <tandem/planner/collision_checker.hpp>
-#include <tandem/planner/knowledge_cache.hpp>
-#include <tandem/planner/object_knowledge.hpp>
-#include <tandem/planner/pivot_reach.hpp>
-#include <tandem/planner/planner.hpp>
-#include <tandem/planner/pregrasp_setup.hpp>
-#include <tandem/planner/task_params.hpp>
+#include <tandem/planner/collision/collision_checker.hpp>
+#include <tandem/planner/object/knowledge_cache.hpp>
+#include <tandem/planner/object/object_knowledge.hpp>
+#include <tandem/planner/pregrasp/pivot_reach.hpp>
+#include <tandem/planner/pregrasp/pregrasp_setup.hpp>
+#include <tandem/planner/tasks/planner.hpp>
+#include <tandem/planner/tasks/task_params.hpp>
 #include <tandem/twin/input_error.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/world.hpp>

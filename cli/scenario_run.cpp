@@ -4,7 +4,7 @@
 
 #include <tandem/behaviors/journal_recorder.hpp>
 #include <tandem/behaviors/report.hpp>
-#include <tandem/planner/knowledge_cache.hpp>
+#include <tandem/planner/object/knowledge_cache.hpp>
 #include <tandem/twin/input_error.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/renderer.hpp>

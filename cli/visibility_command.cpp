@@ -5,8 +5,8 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 
-#include <tandem/planner/alignment.hpp>
-#include <tandem/planner/visibility_score.hpp>
+#include <tandem/planner/human/alignment.hpp>
+#include <tandem/planner/human/visibility_score.hpp>
 #include <tandem/twin/human_body.hpp>
 #include <tandem/twin/input_error.hpp>
 #include <tandem/twin/loaders.hpp>

@@ -1,4 +1,4 @@
-# give (issue 6; Pandey et al. 2012, §IV "Give an object", §V Fig. 8(e)):
+# give (Pandey et al. 2012, §IV "Give an object", §V Fig. 8(e)):
 # the robot picks the bottle from the table and holds it out to the seated
 # person where she sees and reaches it with the least effort, its front
 # towards her and its top up, with a grasp that leaves room for her hand (a

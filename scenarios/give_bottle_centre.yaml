@@ -1,4 +1,4 @@
-# give without the simultaneous-grasp constraint (issue 6; Pandey et al.
+# give without the simultaneous-grasp constraint (Pandey et al.
 # 2012, §V Fig. 8(d)): the same hand-over as give_bottle.yaml, but the robot
 # takes the most stable grasp, at the bottle's centre (within 1 cm of its
 # centre of mass), leaving the person less room for her hand.

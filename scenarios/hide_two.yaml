@@ -1,4 +1,4 @@
-# hide (issue 6; Pandey et al. 2012, §IV "Hide an object from the human" and
+# hide (Pandey et al. 2012, §IV "Hide an object from the human" and
 # §V Fig. 10): a seated child (1.30 m) at the table, a low box (7.5 cm)
 # between her and the robot. The robot hides the flat small box, then the
 # book standing on its end, from her at the least effort (none: where she

@@ -1,4 +1,4 @@
-# place (issue 6; Pandey et al. 2012, §IV "place: on a named support or
+# place (Pandey et al. 2012, §IV "place: on a named support or
 # region"): no human. The robot puts the mug on the box, then the small box
 # on the table inside a region of its top (world xy, m). The scene is
 # make_accessible_three's without the person.

@@ -1,4 +1,4 @@
-# show (issue 6; Pandey et al. 2012, §IV "Show an object", §V Fig. 7(c)-(f)):
+# show (Pandey et al. 2012, §IV "Show an object", §V Fig. 7(c)-(f)):
 # the robot picks the toy horse from the table and holds it up in front of
 # the seated person, its front towards her eye and its top up within 60°,
 # its wrist within 75°, ranked by visibility score with the arm drawn, so

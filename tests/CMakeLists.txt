@@ -100,7 +100,7 @@ tandem_add_test_suite(tandem_behaviors_tests
 # Scenario regressions: one ctest per scenarios/*.yaml (globbed, so a new
 # scenario file is picked up), `tandem test FILE`: it exits 0 when every step
 # succeeds and every expectation in the file holds. Step pictures are on, as
-# `tandem run` makes them by default. Each takes about 1 s (issue 6 report).
+# `tandem run` makes them by default. Each takes about 1 s.
 file(GLOB scenario_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
 foreach(scenario_file IN LISTS scenario_files)
   get_filename_component(scenario_stem ${scenario_file} NAME_WE)

@@ -1,8 +1,8 @@
 #include "eye_expectations.hpp"
 
-#include <tandem/planner/alignment.hpp>
-#include <tandem/planner/effort_level.hpp>
-#include <tandem/planner/mightability_map.hpp>
+#include <tandem/planner/human/alignment.hpp>
+#include <tandem/planner/human/effort_level.hpp>
+#include <tandem/planner/human/mightability_map.hpp>
 
 #include <cstdio>
 #include <exception>

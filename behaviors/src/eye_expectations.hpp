@@ -4,7 +4,7 @@
 // hidden_from (the rendered visible fraction and, optionally, the human's
 // Mightability see map). Private to behaviors (expectations.cpp).
 #include <tandem/behaviors/run_report.hpp>
-#include <tandem/planner/visibility_score.hpp>
+#include <tandem/planner/human/visibility_score.hpp>
 #include <tandem/twin/scenario.hpp>
 #include <tandem/twin/world.hpp>
 

@@ -1,4 +1,4 @@
-// Expectations measured on the world after a run (issue 6): faces_eye and
+// Expectations measured on the world after a run: faces_eye and
 // hidden_from from a human's eye (alignment and a render with everything
 // drawn, the Mightability see map), the top's tilt, the hold and the grasp
 // offset. Small worlds built directly from tableScene(); numbers with

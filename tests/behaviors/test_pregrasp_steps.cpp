@@ -4,7 +4,7 @@
 #include <tandem/behaviors/sequencer.hpp>
 #include <tandem/behaviors/task_config.hpp>
 #include <tandem/hw/twin_driver.hpp>
-#include <tandem/planner/planner.hpp>
+#include <tandem/planner/tasks/planner.hpp>
 #include <tandem/twin/input_error.hpp>
 #include <tandem_test/bad_step_param.hpp>
 #include <tandem_test/scene_fixtures.hpp>

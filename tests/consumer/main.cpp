@@ -1,7 +1,7 @@
 // Loads the demo scenario through the installed libraries and plans its first step.
 #include <tandem/behaviors/task_config.hpp>
 #include <tandem/hw/twin_driver.hpp>
-#include <tandem/planner/planner.hpp>
+#include <tandem/planner/tasks/planner.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/world.hpp>
 

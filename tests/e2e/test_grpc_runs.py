@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """End-to-end runs of `tandem run` against `tandem serve-twin` over gRPC, as
-separate processes on 127.0.0.1 (issue 7, "Done when"). One case per call:
+separate processes on 127.0.0.1. One case per call:
 
   same_final_world  make_accessible_three gives the same final world with
                     --target twin and --target grpc://127.0.0.1:PORT

@@ -3,7 +3,7 @@
 // friction simulated; it ends resting on the table, turned as planned, and a
 // grasp that cannot hold it is reported as a slip.
 #include <tandem/hw/twin_driver.hpp>
-#include <tandem/planner/time_parametrization.hpp>
+#include <tandem/planner/motion/time_parametrization.hpp>
 #include <tandem_test/pivot_fixtures.hpp>
 
 #include <gtest/gtest.h>

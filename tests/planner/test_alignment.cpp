@@ -1,5 +1,6 @@
 // Alignment angles from the human's eye (Pandey et al. 2012, §III-F, §III-G).
-#include <tandem/planner/alignment.hpp>
+#include <tandem/planner/human/alignment.hpp>
+#include <tandem/planner/tasks/task_params.hpp>
 #include <tandem/twin/human_body.hpp>
 
 #include <gtest/gtest.h>

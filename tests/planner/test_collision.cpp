@@ -1,8 +1,8 @@
 // The planning collision checker: never-colliding pairs, self-collision, the
 // held object, thread-safe clones, and collision-aware IK.
-#include <tandem/planner/collision_aware_ik.hpp>
-#include <tandem/planner/collision_checker.hpp>
-#include <tandem/planner/never_colliding.hpp>
+#include <tandem/planner/collision/collision_aware_ik.hpp>
+#include <tandem/planner/collision/collision_checker.hpp>
+#include <tandem/planner/collision/never_colliding.hpp>
 #include <tandem_test/motion_fixtures.hpp>
 #include <tandem_test/scene_fixtures.hpp>
 

@@ -1,8 +1,8 @@
 // The generic constraint-hierarchy search (Pandey et al. 2012, Figs. 5 and 6)
 // and its flat baseline, on synthetic stages: a candidate is a triple of
 // indices (place, orientation, grasp) chosen by three generators.
-#include <tandem/planner/constraint_hierarchy.hpp>
-#include <tandem/planner/flat_search.hpp>
+#include <tandem/planner/search/constraint_hierarchy.hpp>
+#include <tandem/planner/search/flat_search.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Static dynamics: gravity torques against the potential energy, payload
 // torques, the payload margin worked by hand on a 2-link arm, and analytic
 // gradients against central differences.
-#include <tandem/planner/dynamics.hpp>
+#include <tandem/planner/kinematics/dynamics.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem_test/chain_sampling.hpp>
 #include <tandem_test/panda_description.hpp>

@@ -1,9 +1,9 @@
-// give (issue 6; Pandey et al. 2012, §IV "Give an object", §V Fig. 8(d)-(e)):
+// give (Pandey et al. 2012, §IV "Give an object", §V Fig. 8(d)-(e)):
 // the bottle held out to the seated person where she reaches it, with and
 // without the simultaneous compatible grasp constraint.
-#include <tandem/planner/alignment.hpp>
-#include <tandem/planner/mightability_map.hpp>
-#include <tandem/planner/planner.hpp>
+#include <tandem/planner/human/alignment.hpp>
+#include <tandem/planner/human/mightability_map.hpp>
+#include <tandem/planner/tasks/planner.hpp>
 #include <tandem/twin/human_body.hpp>
 #include <tandem/twin/world.hpp>
 #include <tandem_test/hold_fixtures.hpp>

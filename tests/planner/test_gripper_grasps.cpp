@@ -1,5 +1,5 @@
 // Parallel-jaw grasps: antipodal axes, ranking, collision-free hands, seeds.
-#include <tandem/planner/gripper_grasps.hpp>
+#include <tandem/planner/object/gripper_grasps.hpp>
 #include <tandem/twin/convex_hull.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem_test/mesh_fixtures.hpp>

@@ -1,9 +1,9 @@
 // Handle grasps from an object's gripper grasps (handle_grasps.hpp) and the
 // pivot setup of a scene (pregrasp_setup.hpp), on the kettle asset: its
 // handle is the tube on the −x side (scripts/make_assets.py), its front +x.
-#include <tandem/planner/object_knowledge.hpp>
-#include <tandem/planner/pregrasp_setup.hpp>
-#include <tandem/planner/robot_model.hpp>
+#include <tandem/planner/kinematics/robot_model.hpp>
+#include <tandem/planner/object/object_knowledge.hpp>
+#include <tandem/planner/pregrasp/pregrasp_setup.hpp>
 #include <tandem/twin/loaders.hpp>
 
 #include <gtest/gtest.h>

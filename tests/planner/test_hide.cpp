@@ -1,10 +1,10 @@
-// hide (issue 6; Pandey et al. 2012, §IV "Hide an object from the human",
+// hide (Pandey et al. 2012, §IV "Hide an object from the human",
 // §V Fig. 10): the object on a support top where the human does not see it,
 // upright when that hides it, else laid down ("upright" relaxed), searched
 // with the constraint hierarchy. The scene is scenarios/hide_two.yaml: a
 // child at the table, a low box between her and the robot.
-#include <tandem/planner/planner.hpp>
-#include <tandem/planner/visibility_score.hpp>
+#include <tandem/planner/human/visibility_score.hpp>
+#include <tandem/planner/tasks/planner.hpp>
 #include <tandem/twin/asset_resolver.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/world.hpp>

@@ -1,10 +1,10 @@
-// The constraint hierarchy and the flat baseline (issue 6, item 5: "it must
-// give equivalent answers") on real tasks: the same plan — same grasp, same
+// The constraint hierarchy and the flat baseline (they must
+// give equivalent answers) on real tasks: the same plan — same grasp, same
 // placement pose — from PlannerOptions::search = hierarchy and = flat, for
 // place and make_accessible, on candidate sets shrunk (coarser grid and yaw
 // steps, fewer grasps) so the flat search's full product stays small.
 #include <tandem/behaviors/task_config.hpp>
-#include <tandem/planner/planner.hpp>
+#include <tandem/planner/tasks/planner.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/world.hpp>
 

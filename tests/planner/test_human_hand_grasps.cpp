@@ -1,6 +1,6 @@
 // Human-hand grasps: anthropometric sizes, power grasps on a bottle's body and
 // pinches on its cap, envelopes clear of the object, aperture limits, seeds.
-#include <tandem/planner/human_hand_grasps.hpp>
+#include <tandem/planner/object/human_hand_grasps.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem_test/mesh_fixtures.hpp>
 

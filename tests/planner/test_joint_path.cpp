@@ -1,4 +1,4 @@
-#include <tandem/planner/joint_path.hpp>
+#include <tandem/planner/motion/joint_path.hpp>
 
 #include <gtest/gtest.h>
 

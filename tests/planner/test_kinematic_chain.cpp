@@ -1,4 +1,4 @@
-#include <tandem/planner/kinematic_chain.hpp>
+#include <tandem/planner/kinematics/kinematic_chain.hpp>
 #include <tandem_test/chain_sampling.hpp>
 #include <tandem_test/panda_description.hpp>
 

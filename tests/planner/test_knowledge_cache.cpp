@@ -1,6 +1,6 @@
 // The on-disk ObjectKnowledge cache: hits return exactly what was computed,
 // the key follows every input, and a damaged file is never trusted.
-#include <tandem/planner/knowledge_cache.hpp>
+#include <tandem/planner/object/knowledge_cache.hpp>
 #include <tandem_test/mesh_fixtures.hpp>
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // The first make_accessible planner on the demo scene.
-#include <tandem/planner/alignment.hpp>
-#include <tandem/planner/mightability_map.hpp>
-#include <tandem/planner/planner.hpp>
+#include <tandem/planner/human/alignment.hpp>
+#include <tandem/planner/human/mightability_map.hpp>
+#include <tandem/planner/tasks/planner.hpp>
 #include <tandem/twin/human_body.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/world.hpp>

@@ -2,7 +2,7 @@
 // least-effort place is a box's top, not the table; a tipped-over toy horse
 // is set down standing upright.
 #include <tandem/behaviors/task_config.hpp>
-#include <tandem/planner/planner.hpp>
+#include <tandem/planner/tasks/planner.hpp>
 #include <tandem/twin/input_error.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/world.hpp>

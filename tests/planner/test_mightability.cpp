@@ -1,6 +1,6 @@
 // Mightability maps (Pandey et al. 2012, §III-E): nested effort sets, occlusion
 // that standing up overcomes, exact incremental updates, and the robot's reach.
-#include <tandem/planner/mightability_map.hpp>
+#include <tandem/planner/human/mightability_map.hpp>
 #include <tandem/twin/world.hpp>
 
 #include <tandem_test/scene_fixtures.hpp>

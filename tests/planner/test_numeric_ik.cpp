@@ -1,4 +1,4 @@
-#include <tandem/planner/numeric_ik.hpp>
+#include <tandem/planner/kinematics/numeric_ik.hpp>
 #include <tandem_test/chain_sampling.hpp>
 #include <tandem_test/panda_description.hpp>
 

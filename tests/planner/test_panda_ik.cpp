@@ -1,10 +1,10 @@
 // Analytic Panda IK (He & Liu 2021 structure) on the shipped Panda URDF:
 // FK against Franka's published DH table, FK(IK(x)) = x, every solution
 // within limits, agreement with the numeric solver, sweeps and detection.
-#include <tandem/planner/ik_sweep.hpp>
-#include <tandem/planner/numeric_ik.hpp>
-#include <tandem/planner/panda_ik.hpp>
-#include <tandem/planner/robot_model.hpp>
+#include <tandem/planner/kinematics/ik_sweep.hpp>
+#include <tandem/planner/kinematics/numeric_ik.hpp>
+#include <tandem/planner/kinematics/panda_ik.hpp>
+#include <tandem/planner/kinematics/robot_model.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem_test/chain_sampling.hpp>
 #include <tandem_test/panda_description.hpp>

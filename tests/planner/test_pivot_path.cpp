@@ -1,7 +1,7 @@
 // The pivot of a handled object about the vertical through its pivot point:
 // every IK point holds the handle grasp exactly and keeps the pivot fixed.
-#include <tandem/planner/pivot_path.hpp>
-#include <tandem/planner/pivot_reach.hpp>
+#include <tandem/planner/pregrasp/pivot_path.hpp>
+#include <tandem/planner/pregrasp/pivot_reach.hpp>
 #include <tandem_test/pivot_fixtures.hpp>
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
-// place (issue 6): the object on the support the request names, inside an
+// place: the object on the support the request names, inside an
 // optional region of its top, searched with the constraint hierarchy.
-#include <tandem/planner/planner.hpp>
+#include <tandem/planner/tasks/planner.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/world.hpp>
 

@@ -3,7 +3,7 @@
 // angles and the redundancy sweep, and the local gradient search in the
 // (redundancy, object angle) subspace — the cost never increases and every
 // visited posture satisfies the grasp constraint, for both cost functions.
-#include <tandem/planner/pregrasp_posture.hpp>
+#include <tandem/planner/pregrasp/pregrasp_posture.hpp>
 #include <tandem/twin/loaders.hpp>
 
 #include <gtest/gtest.h>

@@ -5,7 +5,7 @@
 // kettle to where the handle is reachable (Chang & Pollard §III-B-1). Here the
 // task planner itself must find the whole motion at such orientations, say
 // when it needed a turning grasp, and name the stage when nothing works.
-#include <tandem/planner/planner.hpp>
+#include <tandem/planner/tasks/planner.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/world.hpp>
 #include <tandem_test/scene_fixtures.hpp>

@@ -1,7 +1,7 @@
 // RobotModel: limits and inertials from the URDF, bodies lumped with their
 // fixed children, FK of every link, and the misuse errors.
-#include <tandem/planner/ik_sweep.hpp>
-#include <tandem/planner/robot_model.hpp>
+#include <tandem/planner/kinematics/ik_sweep.hpp>
+#include <tandem/planner/kinematics/robot_model.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem_test/chain_sampling.hpp>
 

@@ -1,8 +1,8 @@
-// show (issue 6; Pandey et al. 2012, §IV "Show an object", §V Fig. 7): the
+// show (Pandey et al. 2012, §IV "Show an object", §V Fig. 7): the
 // toy horse held up in front of the seated person, checked from her eye by a
 // render of our own (not the planner's claim).
-#include <tandem/planner/alignment.hpp>
-#include <tandem/planner/planner.hpp>
+#include <tandem/planner/human/alignment.hpp>
+#include <tandem/planner/tasks/planner.hpp>
 #include <tandem/twin/human_body.hpp>
 #include <tandem/twin/world.hpp>
 #include <tandem_test/hold_fixtures.hpp>

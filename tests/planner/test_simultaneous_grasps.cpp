@@ -1,6 +1,6 @@
 // Simultaneous compatible grasps: the separating-axis distance bound, pairs
 // re-checked by sampling, the bottle's hand-over pairs, the tiny cube's none.
-#include <tandem/planner/simultaneous_grasps.hpp>
+#include <tandem/planner/object/simultaneous_grasps.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem_test/mesh_fixtures.hpp>
 

@@ -1,6 +1,6 @@
 // Orientations in space: counts, coverage and determinism of the
 // super-Fibonacci SO(3) sampling.
-#include <tandem/planner/space_orientations.hpp>
+#include <tandem/planner/object/space_orientations.hpp>
 
 #include <gtest/gtest.h>
 

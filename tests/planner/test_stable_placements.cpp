@@ -1,5 +1,5 @@
 // Stable placements on a plane: facets, tipping angles, yaw turns, footprints.
-#include <tandem/planner/stable_placements.hpp>
+#include <tandem/planner/object/stable_placements.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem_test/mesh_fixtures.hpp>
 

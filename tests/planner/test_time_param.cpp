@@ -1,6 +1,6 @@
 // Trapezoidal time parameterization: limits hold numerically, the path is
 // followed exactly, Franka's limits are the Panda's defaults.
-#include <tandem/planner/time_parametrization.hpp>
+#include <tandem/planner/motion/time_parametrization.hpp>
 #include <tandem_test/scene_fixtures.hpp>
 
 #include <gtest/gtest.h>

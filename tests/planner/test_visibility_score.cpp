@@ -1,9 +1,9 @@
 // Rendered visibility scores (Pandey et al. 2012, §III-I): the analytic
 // projected area of a cube, occlusion, and agreement with the ray-cast
 // reference.
-#include <tandem/planner/task_params.hpp>
-#include <tandem/planner/visibility_reference.hpp>
-#include <tandem/planner/visibility_score.hpp>
+#include <tandem/planner/human/visibility_reference.hpp>
+#include <tandem/planner/human/visibility_score.hpp>
+#include <tandem/planner/tasks/task_params.hpp>
 #include <tandem/twin/human_body.hpp>
 #include <tandem/twin/world.hpp>
 

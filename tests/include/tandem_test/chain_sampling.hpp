@@ -1,6 +1,6 @@
 #pragma once
 // Seeded random configurations of a kinematic chain, for tests and benches.
-#include <tandem/planner/kinematic_chain.hpp>
+#include <tandem/planner/kinematics/kinematic_chain.hpp>
 
 #include <random>
 

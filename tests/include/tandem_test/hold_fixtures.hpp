@@ -4,10 +4,10 @@
 // and the visible fraction of a held object re-rendered from the human's eye with
 // the robot drawn at the hold configuration.
 // Requires TANDEM_SOURCE_DIR (tests/CMakeLists.txt defines it).
-#include <tandem/planner/arm_checker.hpp>
-#include <tandem/planner/kinematic_chain.hpp>
-#include <tandem/planner/plan.hpp>
-#include <tandem/planner/visibility_score.hpp>
+#include <tandem/planner/collision/arm_checker.hpp>
+#include <tandem/planner/human/visibility_score.hpp>
+#include <tandem/planner/kinematics/kinematic_chain.hpp>
+#include <tandem/planner/tasks/plan.hpp>
 #include <tandem/twin/asset_resolver.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/world.hpp>

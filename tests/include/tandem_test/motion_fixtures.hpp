@@ -1,8 +1,8 @@
 #pragma once
 // Fixtures for the collision and motion tests and benches: the arm chain of
 // a scene and seeded collision-free configurations in it.
-#include <tandem/planner/collision_checker.hpp>
-#include <tandem/planner/kinematic_chain.hpp>
+#include <tandem/planner/collision/collision_checker.hpp>
+#include <tandem/planner/kinematics/kinematic_chain.hpp>
 #include <tandem_test/chain_sampling.hpp>
 
 #include <random>

@@ -4,11 +4,11 @@
 // and a pivot found directly (a handle grasp reachable at the current angle
 // whose pivot to a chosen angle is collision-free), without the posture
 // optimizer. For the planner's pivot tests and the twin's physics tests.
-#include <tandem/planner/arm_checker.hpp>
-#include <tandem/planner/ik_sweep.hpp>
-#include <tandem/planner/object_knowledge.hpp>
-#include <tandem/planner/pivot_path.hpp>
-#include <tandem/planner/robot_model.hpp>
+#include <tandem/planner/collision/arm_checker.hpp>
+#include <tandem/planner/kinematics/ik_sweep.hpp>
+#include <tandem/planner/kinematics/robot_model.hpp>
+#include <tandem/planner/object/object_knowledge.hpp>
+#include <tandem/planner/pregrasp/pivot_path.hpp>
 #include <tandem/twin/world.hpp>
 #include <tandem_test/scene_fixtures.hpp>
 

@@ -14,8 +14,8 @@
 //     her knees 23 cm clear of the table's edge.
 // Requires the TANDEM_SOURCE_DIR macro (a string literal), which
 // tests/CMakeLists.txt defines for every test suite.
-#include <tandem/planner/kinematic_chain.hpp>
-#include <tandem/planner/numeric_ik.hpp>
+#include <tandem/planner/kinematics/kinematic_chain.hpp>
+#include <tandem/planner/kinematics/numeric_ik.hpp>
 #include <tandem/twin/asset_resolver.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/scenario.hpp>

@@ -5,7 +5,7 @@
 #include <tandem/behaviors/postconditions.hpp>
 #include <tandem/behaviors/run_report.hpp>
 #include <tandem/hw/twin_driver.hpp>
-#include <tandem/planner/plan.hpp>
+#include <tandem/planner/tasks/plan.hpp>
 #include <tandem/twin/world.hpp>
 
 namespace tandem::behaviors {

@@ -2,7 +2,7 @@
 // Executes a plan's actions in order on any driver: the real target or a
 // twin-first clone. A grasp is confirmed by observation, never assumed.
 #include <tandem/hw/driver.hpp>
-#include <tandem/planner/plan.hpp>
+#include <tandem/planner/tasks/plan.hpp>
 
 #include <functional>
 #include <optional>

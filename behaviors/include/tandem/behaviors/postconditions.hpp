@@ -1,7 +1,7 @@
 #pragma once
 // The postconditions of a placing step, checked on a world synced from an
 // observation: after the twin-first dry run and after real execution alike.
-#include <tandem/planner/plan.hpp>
+#include <tandem/planner/tasks/plan.hpp>
 #include <tandem/twin/world.hpp>
 
 #include <optional>

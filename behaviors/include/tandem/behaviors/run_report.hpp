@@ -1,7 +1,7 @@
 #pragma once
 // What a run records: one StepReport per step, the worlds before and after,
 // and the expectation checks. Plain data; report.hpp writes it out.
-#include <tandem/planner/plan.hpp>
+#include <tandem/planner/tasks/plan.hpp>
 #include <tandem/twin/types.hpp>
 
 #include <cstdint>

@@ -7,7 +7,7 @@
 #include <tandem/behaviors/postconditions.hpp>
 #include <tandem/behaviors/run_report.hpp>
 #include <tandem/hw/driver.hpp>
-#include <tandem/planner/planner.hpp>
+#include <tandem/planner/tasks/planner.hpp>
 #include <tandem/twin/scenario.hpp>
 #include <tandem/twin/world.hpp>
 

@@ -1,7 +1,7 @@
 #pragma once
 // Maps a scenario step onto a planner request: the edge where parameter
 // names from the file meet the planner's config structs.
-#include <tandem/planner/planner.hpp>
+#include <tandem/planner/tasks/planner.hpp>
 #include <tandem/twin/scenario.hpp>
 
 #include <string>

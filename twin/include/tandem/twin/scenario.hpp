@@ -73,7 +73,7 @@ struct ObjectExpectation {
   /// rad: its top vector's tilt from the vertical after each pregrasp_rotate (not tipped).
   std::optional<double> max_tilt;
 
-  // --- from a human's eye, on the world after the run (issue 6) ---
+  // --- from a human's eye, on the world after the run ---
   /// A human: the object's front within max_front_angle and its top within
   /// max_top_angle of that human's eye (Pandey et al. 2012, §III-F), and its
   /// visible fraction from the eye, rendered with everything drawn (robot

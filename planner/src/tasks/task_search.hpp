@@ -1,0 +1,26 @@
+#pragma once
+// One call for every constraint-hierarchy task: run the task's stages with
+// the staged search or, for the side-by-side benchmark, the flat baseline,
+// and copy the search's report into the PlanResult. Private to the planner.
+#include <tandem/planner/search/constraint_hierarchy.hpp>
+#include <tandem/planner/search/flat_search.hpp>
+#include <tandem/planner/tasks/planner.hpp>
+
+namespace tandem::planner::detail {
+
+template <class C>
+[[nodiscard]] SearchResult<C> runSearch(const Task<C>& task, const SearchOptions<C>& options, SearchMode mode) {
+  return mode == SearchMode::flat ? flatSearch(task, options) : hierarchySearch(task, options);
+}
+
+/// The report's stages, time, expensive checks and failure sentence (when
+/// nothing was found) into `result`; the caller builds result.plan on success.
+template <class C>
+void copyReport(const SearchResult<C>& found, PlanResult& result) {
+  result.stages = found.report.stages;
+  result.total_ms = found.report.ms;
+  result.expensive_checks = found.report.expensive_checks;
+  if (!found.found()) result.reason = found.report.failure;
+}
+
+}  // namespace tandem::planner::detail
