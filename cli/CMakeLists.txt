@@ -14,6 +14,7 @@ add_executable(tandem
   serve_twin_command.cpp
   test_command.cpp
   twin_state.cpp
+  usage.cpp
   visibility_command.cpp
 )
 target_link_libraries(tandem PRIVATE tandem_behaviors tandem_planner tandem_hw tandem_twin tandem_warnings
