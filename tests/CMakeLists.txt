@@ -458,3 +458,24 @@ add_test(NAME cli.mightability_bad.bad_ability
          COMMAND ${CMAKE_COMMAND} -DTANDEM=$<TARGET_FILE:tandem> -DCODE=2 "-DMATCH=--ability expects 'see' or 'reach'"
                  "-DARGS=mightability;${PROJECT_SOURCE_DIR}/scenarios/make_accessible_three.yaml;--agent;alice;--ability;smell"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_exit.cmake)
+
+# Help and docs: `tandem help CMD`, `CMD --help` and `-h` print the command's
+# usage (exit 0); README.md's synopsis is `tandem --help` verbatim; every
+# repository path the docs name exists (and the checker finds missing ones).
+set(check_help -DTANDEM=$<TARGET_FILE:tandem> -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_help.cmake)
+add_test(NAME cli.help.forms COMMAND ${CMAKE_COMMAND} -DMODE=forms
+         "-DCOMMANDS=run;test;history;render;inspect;ik;serve-twin;visibility;pregrasp;mightability" ${check_help})
+add_test(NAME cli.help.in_readme COMMAND ${CMAKE_COMMAND} -DMODE=in_readme -DREADME=${PROJECT_SOURCE_DIR}/README.md
+                                         ${check_help})
+add_test(NAME cli.help.unknown_command COMMAND ${CMAKE_COMMAND} -DMODE=unknown ${check_help})
+add_test(NAME cli.help.usage_error COMMAND ${CMAKE_COMMAND} -DMODE=usage_error ${check_help})
+find_program(TANDEM_PYTHON3 python3)
+if(TANDEM_PYTHON3)
+  add_test(NAME docs.paths_exist
+           COMMAND ${TANDEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_doc_paths.py ${PROJECT_SOURCE_DIR})
+  add_test(NAME docs.paths_checker
+           COMMAND ${TANDEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_doc_paths.py ${PROJECT_SOURCE_DIR}
+                   tests/cli/doc_paths_fixture.md)
+  set_tests_properties(docs.paths_checker PROPERTIES PASS_REGULAR_EXPRESSION
+    "fixture.md:7: planner/constraint_hierarchy.hpp does not exist\n.*:8: scenarios/no_such_\\*.yaml does not exist\n.*:9: no_such_file.md does not exist\n.*:10: planner/src/{search,no_such_module}/ does not exist\n.*:11: scripts/no_such_script.py does not exist\n.*:15: scripts/no_such.sh does not exist\n6 missing paths")
+endif()
