@@ -3,12 +3,19 @@ tandem_add_module(twin
     src/asset_resolver.cpp
     src/convex_hull.cpp
     src/convex_mesh_hull.cpp
+    src/egl_context.cpp
+    src/framebuffer.cpp
+    src/gl_check.cpp
+    src/gl_programs.cpp
+    src/gpu_mesh.cpp
     src/human_body.cpp
+    src/id_atlas.cpp
     src/input_error.cpp
     src/mesh.cpp
     src/mesh_loader.cpp
     src/placement_check.cpp
     src/png_io.cpp
+    src/render_camera.cpp
     src/renderer_egl.cpp
     src/robot_description.cpp
     src/scenario_loader.cpp
