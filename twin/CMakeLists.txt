@@ -2,7 +2,9 @@ tandem_add_module(twin
   SOURCES
     src/asset_resolver.cpp
     src/convex_hull.cpp
+    src/convex_mesh_faces.cpp
     src/convex_mesh_hull.cpp
+    src/convex_mesh_proof.cpp
     src/egl_context.cpp
     src/framebuffer.cpp
     src/gl_check.cpp
