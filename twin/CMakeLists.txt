@@ -27,6 +27,8 @@ tandem_add_module(twin
     src/world_build.cpp
     src/world_physical_hold.cpp
     src/world_query.cpp
+    src/world_query_parts.cpp
+    src/world_query_tree.cpp
     src/yaml_reader.cpp
   PUBLIC Eigen3::Eigen
   PRIVATE $<BUILD_INTERFACE:tandem_bullet> urdfdom::urdfdom_model assimp::assimp yaml-cpp PNG::PNG

@@ -1,62 +1,24 @@
 // RobotCollisionQuery: the planner's lean collision path. The pair list and
 // every static part's world box are fixed at build time; a call runs one
-// forward-kinematics pass over the tree, moves only the robot's parts, and
-// calls GJK (EPA when penetrating) on the part pairs whose boxes overlap.
+// forward-kinematics pass over the tree (world_query_tree.hpp), moves only
+// the robot's parts (world_query_parts.hpp), and calls GJK (EPA when
+// penetrating) on the part pairs whose boxes overlap.
 #include "world_impl.hpp"
+#include "world_query_parts.hpp"
+#include "world_query_tree.hpp"
 
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 
-#include <tandem/twin/convex_hull.hpp>
-
-#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
-
 #include <algorithm>
-#include <cmath>
-#include <map>
 #include <memory>
-#include <numbers>
 #include <stdexcept>
 
 namespace tandem::twin {
 
 namespace {
-
-/// One convex part of a body, placed in the world.
-struct Part {
-  const btConvexShape* shape{nullptr};
-  /// A small hull containing `shape`, tried first: when it is clear, so is
-  /// the shape (see conservativeProxy); nullptr = none.
-  const btConvexShape* proxy{nullptr};
-  btTransform X_body_part{btTransform::getIdentity()};  ///< constant, in the body's Bullet frame
-  btTransform X_W_part{btTransform::getIdentity()};     ///< current
-  btVector3 lo{0, 0, 0}, hi{0, 0, 0};                   ///< current world box, grown by the margin
-  std::size_t id{0};                                    ///< index of the part over all bodies
-};
-
-/// A body seen by the query: its parts and, for moving bodies, where its
-/// Bullet frame sits on a robot link.
-struct QueryBody {
-  int body{-1};                                         ///< World::Impl::bodies index
-  int link{-1};                                         ///< index into links of the link it rides on; -1 = static
-  btTransform X_link_body{btTransform::getIdentity()};  ///< moving bodies: Bullet frame in the link frame
-  std::vector<Part> parts;
-  btVector3 lo{0, 0, 0}, hi{0, 0, 0};  ///< union of the parts' boxes
-};
-
-/// One joint of the flattened tree, parent before child.
-struct TreeJoint {
-  int parent{-1};  ///< link index
-  int child{-1};
-  Pose origin{Pose::Identity()};
-  JointType type{JointType::fixed};
-  Eigen::Vector3d axis{Eigen::Vector3d::UnitZ()};
-  int q_index{-1};         ///< into the query's q, or -1 for a constant value
-  double multiplier{1.0};  ///< value = multiplier·q(q_index) + offset, or offset when constant
-  double offset{0.0};
-};
 
 /// For a yes/no answer at a margin ≥ 0, overlapping cores need no depth:
 /// GJK hands deep overlaps to this "solver", which reports a 1 nm
@@ -72,91 +34,6 @@ class OverlapOnly : public btConvexPenetrationDepthSolver {
   }
 };
 
-void collectParts(const btCollisionShape* shape, std::vector<Part>& parts) {
-  if (const auto* compound = dynamic_cast<const btCompoundShape*>(shape)) {
-    for (int k = 0; k < compound->getNumChildShapes(); ++k) {
-      const auto* child = compound->getChildShape(k);
-      const std::size_t first = parts.size();
-      collectParts(child, parts);
-      for (std::size_t p = first; p < parts.size(); ++p) {
-        parts[p].X_body_part = compound->getChildTransform(k) * parts[p].X_body_part;
-      }
-    }
-    return;
-  }
-  const auto* convex = dynamic_cast<const btConvexShape*>(shape);
-  if (!convex) throw std::logic_error("RobotCollisionQuery: a collision shape is not convex");
-  Part p;
-  p.shape = convex;
-  p.X_body_part.setIdentity();
-  parts.push_back(p);
-}
-
-// A held object's hull can carry hundreds of vertices, and GJK's support
-// query on a btConvexHullShape scans them all: the proxy keeps at most this
-// many, the extremes along evenly spread directions.
-constexpr int kProxyDirections = 48;
-
-// A conservative stand-in for a large hull: the hull of its vertices that
-// are extreme along kProxyDirections Fibonacci-sphere directions, with its
-// collision margin grown by the farthest any dropped vertex lies outside that
-// smaller hull. So the proxy contains the original shape (margins included):
-// when the proxy is clear of a body, the shape is too, and only the (rare)
-// near contacts pay for the full hull. nullptr when the hull is already small.
-std::unique_ptr<btConvexHullShape> conservativeProxy(const btConvexHullShape& hull) {
-  const int n = hull.getNumPoints();
-  if (n <= kProxyDirections) return nullptr;
-  const btVector3* points = hull.getUnscaledPoints();
-  std::vector<int> keep;
-  for (int k = 0; k < kProxyDirections; ++k) {
-    // Fibonacci sphere: z evenly spaced in (−1, 1), golden-angle turns.
-    const double z = 1.0 - (2.0 * k + 1.0) / kProxyDirections;
-    const double r = std::sqrt(1.0 - z * z);
-    const double a = k * std::numbers::pi * (3.0 - std::sqrt(5.0));
-    const btVector3 d(r * std::cos(a), r * std::sin(a), z);
-    int best = 0;
-    for (int i = 1; i < n; ++i) {
-      if (points[i].dot(d) > points[best].dot(d)) best = i;
-    }
-    keep.push_back(best);
-  }
-  std::sort(keep.begin(), keep.end());
-  keep.erase(std::unique(keep.begin(), keep.end()), keep.end());
-  std::vector<Eigen::Vector3d> kept;
-  for (int i : keep) kept.emplace_back(points[i].x(), points[i].y(), points[i].z());
-  const ConvexHull inner = computeConvexHull(kept, 0.0, 0.0);
-  if (inner.faces.empty()) return nullptr;  // flat: keep the original
-  double growth = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d v(points[i].x(), points[i].y(), points[i].z());
-    for (const auto& f : inner.faces) growth = std::max(growth, f.normal.dot(v) - f.offset);
-  }
-  auto proxy = std::make_unique<btConvexHullShape>();
-  for (const auto& v : kept) proxy->addPoint(btVector3(v.x(), v.y(), v.z()), false);
-  proxy->recalcLocalAabb();
-  proxy->setLocalScaling(hull.getLocalScaling());
-  proxy->setMargin(hull.getMargin() + static_cast<btScalar>(growth));
-  return proxy;
-}
-
-void placeParts(QueryBody& b, const btTransform& X_W_body, double grow) {
-  const btVector3 g(grow, grow, grow);
-  for (std::size_t k = 0; k < b.parts.size(); ++k) {
-    Part& p = b.parts[k];
-    p.X_W_part = X_W_body * p.X_body_part;
-    p.shape->getAabb(p.X_W_part, p.lo, p.hi);
-    p.lo -= g;
-    p.hi += g;
-    if (k == 0) {
-      b.lo = p.lo;
-      b.hi = p.hi;
-    } else {
-      b.lo.setMin(p.lo);
-      b.hi.setMax(p.hi);
-    }
-  }
-}
-
 }  // namespace
 
 struct RobotCollisionQuery::Impl {
@@ -165,10 +42,7 @@ struct RobotCollisionQuery::Impl {
   std::uint64_t built_version{~std::uint64_t{0}};
 
   // Tree (built once; constant joint values refreshed on rebuild).
-  std::vector<std::string> link_names;  ///< URDF order
-  std::vector<TreeJoint> tree;          ///< topological order
-  int root{0};
-  std::vector<Pose> X_W_link;  ///< scratch, per link
+  QueryTree tree;
 
   // Bodies and pairs (rebuilt when the world's state changes).
   std::vector<QueryBody> bodies;                 ///< robot links first, then the held object, then static bodies
@@ -189,95 +63,8 @@ struct RobotCollisionQuery::Impl {
   btGjkEpaPenetrationDepthSolver epa;  ///< depth, for a negative margin
   OverlapOnly overlap;                 ///< no depth, for a margin ≥ 0
 
-  Impl(const World::Impl& w, RobotCollisionQuerySpec s) : world(w), spec(std::move(s)) { buildTree(); }
-
-  int linkIndex(const std::string& name) const {
-    for (std::size_t i = 0; i < link_names.size(); ++i) {
-      if (link_names[i] == name) return static_cast<int>(i);
-    }
-    throw std::invalid_argument("RobotCollisionQuery: unknown link '" + name + "'");
-  }
-
-  int queryJoint(const std::string& name) const {
-    for (std::size_t i = 0; i < spec.joints.size(); ++i) {
-      if (spec.joints[i] == name) return static_cast<int>(i);
-    }
-    return -1;
-  }
-
-  void buildTree() {
-    const RobotDescription& robot = *world.scene.robot.description;
-    for (const auto& l : robot.links) link_names.push_back(l.name);
-    for (const auto& name : spec.joints) {
-      const Joint* j = robot.findJoint(name);
-      if (!j || !j->movable() || j->mimic) {
-        throw std::invalid_argument("RobotCollisionQuery: '" + name + "' is not an active joint of the robot");
-      }
-    }
-    for (const auto& [a, b] : spec.skipped_link_pairs) {
-      (void)linkIndex(a);
-      (void)linkIndex(b);
-    }
-    root = linkIndex(robot.root_link);
-    std::vector<int> frontier{root};
-    while (!frontier.empty()) {
-      const int parent = frontier.back();
-      frontier.pop_back();
-      for (const auto& j : robot.joints) {
-        if (j.parent_link != link_names[static_cast<std::size_t>(parent)]) continue;
-        TreeJoint t;
-        t.parent = parent;
-        t.child = linkIndex(j.child_link);
-        t.origin = j.origin;
-        t.type = j.type;
-        t.axis = j.axis.normalized();
-        tree.push_back(t);
-        frontier.push_back(t.child);
-      }
-    }
-    X_W_link.assign(link_names.size(), Pose::Identity());
-  }
-
-  /// The joint sources: q entries for query joints, the world's values for the rest.
-  void refreshJointValues() {
-    const RobotDescription& robot = *world.scene.robot.description;
-    for (const auto& j : robot.joints) {
-      // tree holds the same joints in another order: find by child link.
-      TreeJoint* t = nullptr;
-      const int child = linkIndex(j.child_link);
-      for (auto& tj : tree) {
-        if (tj.child == child) t = &tj;
-      }
-      if (!t) continue;  // not reachable from the root
-      const std::string& leader = j.mimic ? j.mimic->joint : j.name;
-      t->multiplier = j.mimic ? j.mimic->multiplier : 1.0;
-      const double base_offset = j.mimic ? j.mimic->offset : 0.0;
-      t->q_index = queryJoint(leader);
-      if (t->q_index >= 0) {
-        t->offset = base_offset;
-      } else {
-        const auto it = world.q.find(leader);
-        t->offset = t->multiplier * (it == world.q.end() ? 0.0 : it->second) + base_offset;
-      }
-    }
-  }
-
-  void forward(const Eigen::VectorXd& q) {
-    X_W_link[static_cast<std::size_t>(root)] = world.scene.robot.base_pose;
-    for (const TreeJoint& t : tree) {
-      const double value = t.q_index >= 0 ? t.multiplier * q[t.q_index] + t.offset : t.offset;
-      Pose X = X_W_link[static_cast<std::size_t>(t.parent)] * t.origin;
-      switch (t.type) {
-        case JointType::revolute:
-        case JointType::continuous:
-          X.linear() = X.linear() * Eigen::AngleAxisd(value, t.axis).toRotationMatrix();
-          break;
-        case JointType::prismatic: X.translation() += X.linear() * (value * t.axis); break;
-        default: break;
-      }
-      X_W_link[static_cast<std::size_t>(t.child)] = X;
-    }
-  }
+  Impl(const World::Impl& w, RobotCollisionQuerySpec s)
+      : world(w), spec(std::move(s)), tree(*world.scene.robot.description, spec) {}
 
   /// Links of the gripper that holds the object (as World::robotContacts).
   std::set<int> gripperBodies() const {
@@ -305,7 +92,7 @@ struct RobotCollisionQuery::Impl {
   }
 
   void rebuild() {
-    refreshJointValues();
+    tree.refreshJointValues(*world.scene.robot.description, world.q);
     bodies.clear();
     pairs.clear();
     robot_pairs.clear();
@@ -319,7 +106,7 @@ struct RobotCollisionQuery::Impl {
       if (lb.body < 0) continue;
       QueryBody qb;
       qb.body = lb.body;
-      qb.link = linkIndex(lb.link);
+      qb.link = tree.linkIndex(lb.link);
       qb.X_link_body.setIdentity();
       collectParts(world.bodies[static_cast<std::size_t>(lb.body)].object->getCollisionShape(), qb.parts);
       robot_index_of_body[static_cast<std::size_t>(lb.body)] = static_cast<int>(bodies.size());
@@ -334,11 +121,11 @@ struct RobotCollisionQuery::Impl {
       const BodyRecord& rec = world.bodies[static_cast<std::size_t>(body)];
       QueryBody qb;
       qb.body = body;
-      qb.link = linkIndex(world.held_link);
+      qb.link = tree.linkIndex(world.held_link);
       qb.X_link_body = detail::toBt(world.X_link_held * rec.X_body_shape);
       collectParts(rec.object->getCollisionShape(), qb.parts);
       held_proxies.clear();
-      for (Part& part : qb.parts) {
+      for (QueryPart& part : qb.parts) {
         const auto* hull = dynamic_cast<const btConvexHullShape*>(part.shape);
         if (hull == nullptr) continue;
         if (auto proxy = conservativeProxy(*hull)) {
@@ -367,8 +154,8 @@ struct RobotCollisionQuery::Impl {
     // Pairs, with robotContacts' rules.
     std::set<std::pair<int, int>> skipped;
     for (const auto& [a, b] : spec.skipped_link_pairs) {
-      const int la = linkIndex(a);
-      const int lb = linkIndex(b);
+      const int la = tree.linkIndex(a);
+      const int lb = tree.linkIndex(b);
       for (int i = 0; i < link_count; ++i) {
         for (int k = 0; k < link_count; ++k) {
           if (link_of_robot_body[static_cast<std::size_t>(i)] == la &&
@@ -408,7 +195,7 @@ struct RobotCollisionQuery::Impl {
     }
     part_count = 0;
     for (QueryBody& b : bodies) {
-      for (Part& p : b.parts) p.id = part_count++;
+      for (QueryPart& p : b.parts) p.id = part_count++;
     }
     warm_axes.assign(part_count * part_count, btVector3(0, 1, 0));
     built_version = world.state_version;
@@ -420,15 +207,15 @@ struct RobotCollisionQuery::Impl {
                                   std::to_string(spec.joints.size()) + " joints");
     }
     if (built_version != world.state_version) rebuild();
-    forward(q);
+    tree.forward(world.scene.robot.base_pose, q);
     const double grow = std::max(0.0, spec.margin);
     for (std::size_t i = 0; i < robot_count; ++i) {
       QueryBody& b = bodies[i];
-      placeParts(b, detail::toBt(X_W_link[static_cast<std::size_t>(b.link)]) * b.X_link_body, grow);
+      placeParts(b, detail::toBt(tree.X_W_link(b.link)) * b.X_link_body, grow);
     }
   }
 
-  bool partsCollide(const Part& a, const Part& b) {
+  bool partsCollide(const QueryPart& a, const QueryPart& b) {
     if (!TestAabbAgainstAabb2(a.lo, a.hi, b.lo, b.hi)) return false;
     if (a.proxy != nullptr || b.proxy != nullptr) {
       const btConvexShape* pa = a.proxy != nullptr ? a.proxy : a.shape;
@@ -439,7 +226,8 @@ struct RobotCollisionQuery::Impl {
   }
 
   // GJK on two convex shapes placed as parts a and b.
-  bool shapesCollide(const Part& a, const btConvexShape* shape_a, const Part& b, const btConvexShape* shape_b) {
+  bool shapesCollide(const QueryPart& a, const btConvexShape* shape_a, const QueryPart& b,
+                     const btConvexShape* shape_b) {
     btGjkPairDetector gjk(shape_a, shape_b, &simplex,
                           spec.margin >= 0.0 ? static_cast<btConvexPenetrationDepthSolver*>(&overlap) : &epa);
     btVector3& axis = warm_axes[a.id * part_count + b.id];
@@ -456,8 +244,8 @@ struct RobotCollisionQuery::Impl {
 
   bool bodiesCollide(const QueryBody& a, const QueryBody& b) {
     if (!TestAabbAgainstAabb2(a.lo, a.hi, b.lo, b.hi)) return false;
-    for (const Part& pa : a.parts) {
-      for (const Part& pb : b.parts) {
+    for (const QueryPart& pa : a.parts) {
+      for (const QueryPart& pb : b.parts) {
         if (partsCollide(pa, pb)) return true;
       }
     }
@@ -502,8 +290,8 @@ std::vector<std::pair<std::string, std::string>> RobotCollisionQuery::allSelfCon
   std::vector<std::pair<std::string, std::string>> out;
   for (const auto& [a, b] : m.robot_pairs) {
     if (m.bodiesCollide(m.bodies[static_cast<std::size_t>(a)], m.bodies[static_cast<std::size_t>(b)])) {
-      out.emplace_back(m.link_names[static_cast<std::size_t>(m.link_of_robot_body[static_cast<std::size_t>(a)])],
-                       m.link_names[static_cast<std::size_t>(m.link_of_robot_body[static_cast<std::size_t>(b)])]);
+      out.emplace_back(m.tree.linkNames()[static_cast<std::size_t>(m.link_of_robot_body[static_cast<std::size_t>(a)])],
+                       m.tree.linkNames()[static_cast<std::size_t>(m.link_of_robot_body[static_cast<std::size_t>(b)])]);
     }
   }
   return out;
