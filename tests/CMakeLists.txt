@@ -32,7 +32,14 @@ tandem_add_test_suite(tandem_twin_tests
   twin/test_robot_description.cpp
   twin/test_scenario_loader.cpp
   twin/test_urdf_loader.cpp
-  twin/test_world.cpp
+  twin/test_world_attach.cpp
+  twin/test_world_collision_query.cpp
+  twin/test_world_contacts.cpp
+  twin/test_world_draw_list.cpp
+  twin/test_world_rays.cpp
+  twin/test_world_settle.cpp
+  twin/test_world_snapshots.cpp
+  twin/test_world_state.cpp
 )
 tandem_add_test_suite(tandem_planner_tests
   planner/test_alignment.cpp
