@@ -23,9 +23,12 @@ add_executable(tandem_bench
 )
 target_link_libraries(tandem_bench PRIVATE tandem_behaviors tandem_planner tandem_hw tandem_twin
                       tandem_warnings benchmark::benchmark benchmark::benchmark_main)
-target_compile_definitions(tandem_bench PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# bench_ik builds its robots with the test fixtures.
-target_include_directories(tandem_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/include)
+# The benchmarks build their robots and scenes with the test fixtures
+# (tests/support), which also define TANDEM_SOURCE_DIR.
+if(NOT TARGET tandem_test_support)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/support ${CMAKE_BINARY_DIR}/tests/support)
+endif()
+target_link_libraries(tandem_bench PRIVATE tandem_test_support)
 # Optional KDL comparison in bench_ik (Debian: liborocos-kdl-dev); bench only.
 find_package(orocos_kdl QUIET)
 if(orocos_kdl_FOUND)

@@ -16,6 +16,7 @@
 #include <tandem/planner/motion/motion_planner.hpp>
 #include <tandem/planner/motion/time_parametrization.hpp>
 #include <tandem/twin/loaders.hpp>
+#include <tandem_test/arm_fixtures.hpp>
 #include <tandem_test/motion_fixtures.hpp>
 #include <tandem_test/scene_fixtures.hpp>
 

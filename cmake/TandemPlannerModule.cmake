@@ -38,16 +38,30 @@ function(tandem_planner_module name)
                         PRIVATE tandem_warnings ${ARG_PRIVATE})
 endfunction()
 
+# tandem_planner_module_headers(TARGET MODULE)
+# Compiles TARGET against MODULE's view of the planner's headers (and twin
+# and Eigen) without linking any planner objects: for a static library of
+# test support whose planner symbols the test executable that links it
+# provides (tandem_planner_link_modules).
+function(tandem_planner_module_headers target module)
+  if(NOT TARGET tandem_planner_${module})
+    message(FATAL_ERROR "${target}: no planner module '${module}'")
+  endif()
+  target_include_directories(${target} PRIVATE ${CMAKE_BINARY_DIR}/planner/include_view/${module})
+  target_link_libraries(${target} PUBLIC tandem_twin Eigen3::Eigen)
+endfunction()
+
 # tandem_planner_link_modules(TARGET MODULE)
 # Links TARGET (a test) with MODULE's objects and those of every module it
-# uses, and compiles it against MODULE's view of the headers: a test sees
-# exactly what the module it tests may see.
+# uses, and the libraries those modules link, and compiles it against
+# MODULE's view of the headers: a test sees exactly what the module it tests
+# may see. TARGET must not also link tandem_planner (the same objects twice).
 function(tandem_planner_link_modules target module)
+  tandem_planner_module_headers(${target} ${module})
   get_target_property(closure tandem_planner_${module} TANDEM_PLANNER_CLOSURE)
   foreach(m IN LISTS closure)
     target_sources(${target} PRIVATE $<TARGET_OBJECTS:tandem_planner_${m}>)
     get_target_property(libs tandem_planner_${m} LINK_LIBRARIES)
     target_link_libraries(${target} PRIVATE ${libs})
   endforeach()
-  target_include_directories(${target} PRIVATE ${CMAKE_BINARY_DIR}/planner/include_view/${module})
 endfunction()

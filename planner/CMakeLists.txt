@@ -71,7 +71,6 @@ tandem_planner_module(human
     src/human/body_boxes.cpp
     src/human/visibility_score.cpp
     src/human/alignment.cpp
-    src/human/visibility_reference.cpp
 )
 
 # pregrasp: pre-grasp rotation (Chang & Pollard): handle grasps, posture and payload margin, the pivot

@@ -9,6 +9,7 @@
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/world.hpp>
 
+#include <tandem_test/arm_fixtures.hpp>
 #include <tandem_test/scene_fixtures.hpp>
 
 #include <gtest/gtest.h>

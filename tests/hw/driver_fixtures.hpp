@@ -2,6 +2,7 @@
 // Arm configurations and trajectories of tandem_test::tableScene() shared by
 // the Driver conformance suite and the gRPC tests.
 #include <tandem/hw/driver.hpp>
+#include <tandem_test/arm_fixtures.hpp>
 #include <tandem_test/scene_fixtures.hpp>
 
 #include <algorithm>

@@ -1,8 +1,8 @@
 // GrpcDriver against TwinServer over loopback: URLs, the bearer token,
 // reconnection with backoff, TLS and the state stream. The Driver contract
-// itself is the conformance suite in test_twin_driver.cpp.
+// itself is the conformance suite in driver_conformance.cpp.
+#include <tandem_test/served_twin.hpp>
 #include "driver_fixtures.hpp"
-#include "served_twin.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,9 +2,9 @@
 // injects: a dropped connection, a killed server, a stall, a cancel, a client
 // that vanishes or freezes, an object that slips on release, perception noise,
 // slow responses.
+#include <tandem_test/served_twin.hpp>
 #include "child_process.hpp"
 #include "driver_fixtures.hpp"
-#include "served_twin.hpp"
 
 #include <gtest/gtest.h>
 

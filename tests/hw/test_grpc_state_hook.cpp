@@ -2,8 +2,8 @@
 // every call that changed it (what `tandem serve-twin --state` persists), the
 // true world rather than the noisy perception, and never for a call that did
 // not reach the robot.
+#include <tandem_test/served_twin.hpp>
 #include "driver_fixtures.hpp"
-#include "served_twin.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 // one test each, and the robot does not move. GrpcDriver forwards requests
 // as they are, so these are the server's checks (the message carries the
 // gRPC code); the conformance suite checks the same outcomes as a Driver.
+#include <tandem_test/served_twin.hpp>
 #include "driver_fixtures.hpp"
-#include "served_twin.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,6 +3,7 @@
 // snapshots, clones, syncing from observations, support tops and the draw
 // list, on the demo scenario and on tandem_test::tableScene().
 #include <tandem/twin/world.hpp>
+#include <tandem_test/arm_fixtures.hpp>
 #include <tandem_test/scene_fixtures.hpp>
 
 #include <gtest/gtest.h>

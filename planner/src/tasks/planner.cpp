@@ -89,8 +89,6 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
         std::make_shared<const NeverCollidingPairs>(computeNeverCollidingPairs(belief, options_.never_colliding));
   }
   ArmChecker checker(*scratch, chain_, never_colliding_->linkPairs());
-  JointPathOptions path = options_.path;
-  path.seed = request.seed;
   const bool place = request.task == "place";
   const MotionParams& motion_params = request.task == "show"   ? request.show.motion
                                       : request.task == "give" ? request.give.hold.motion
@@ -100,7 +98,7 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
                                                                : request.pregrasp_rotate.motion;
   detail::MotionContext motion{checker,
                                options_.ik,
-                               path,
+                               options_.path,
                                motion_params,
                                velocityLimits(*scene.robot.description, chain_),
                                chain_.fromJointPositions(belief.jointPositions(), MissingJoint::zero),

@@ -1,6 +1,7 @@
 #pragma once
-// Scene fixtures: realistic scenes that a test builds in one line, and the
-// arm configurations tests need to put the Panda's TCP somewhere.
+// Scene fixtures: realistic scenes that a test builds in one line, from the
+// twin alone (the arm configurations that put the TCP somewhere are in
+// arm_fixtures.hpp).
 //
 // Conventions of tableScene() (world frame, z up, metres):
 //   * a table `table`, a box support 1.00 × 1.20 × 0.74 centred at
@@ -14,8 +15,6 @@
 //     her knees 23 cm clear of the table's edge.
 // Requires the TANDEM_SOURCE_DIR macro (a string literal), which
 // tests/CMakeLists.txt defines for every test suite.
-#include <tandem/planner/kinematics/kinematic_chain.hpp>
-#include <tandem/planner/kinematics/numeric_ik.hpp>
 #include <tandem/twin/asset_resolver.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/scenario.hpp>
@@ -23,8 +22,8 @@
 
 #include <memory>
 #include <numbers>
-#include <stdexcept>
 #include <string>
+#include <vector>
 
 #ifndef TANDEM_SOURCE_DIR
 #error "scene_fixtures.hpp needs TANDEM_SOURCE_DIR (set by tests/CMakeLists.txt)"
@@ -114,15 +113,6 @@ inline tandem::twin::Scene tableScene() {
   return scene;
 }
 
-/// X_W_tool of the scene's arm chain (arm_base_link → arm_tip_link, with the
-/// tool offset) for the joint positions `q` (rad; other joints ignored).
-/// Assumes arm_base_link is the robot's root, as in tableScene().
-inline tandem::twin::Pose toolPose(const tandem::twin::Scene& scene, const tandem::twin::JointPositions& q) {
-  const tandem::planner::KinematicChain chain(*scene.robot.description, scene.robot.arm_base_link,
-                                              scene.robot.arm_tip_link, scene.robot.tool_offset);
-  return scene.robot.base_pose * chain.toolPose(chain.fromJointPositions(q));
-}
-
 /// X_W_tcp for a top-down grasp at `p_W` (m): the TCP's z (approach) points
 /// down, its y (the fingers' closing direction) along world y.
 inline tandem::twin::Pose topDownTcp(const Eigen::Vector3d& p_W) {
@@ -132,26 +122,6 @@ inline tandem::twin::Pose topDownTcp(const Eigen::Vector3d& p_W) {
       0, 0, -1;
   X.translation() = p_W;
   return X;
-}
-
-/// Arm joint positions (the chain arm_base_link → arm_tip_link with the
-/// scene's tool offset) that put the tool frame at X_W_tool, found by
-/// deterministic numeric IK seeded from `seed` (the ready pose when empty).
-/// The fingers are not included. Throws std::runtime_error when IK fails.
-inline tandem::twin::JointPositions armConfiguration(const tandem::twin::Scene& scene,
-                                                     const tandem::twin::Pose& X_W_tool,
-                                                     tandem::twin::JointPositions seed = {}) {
-  const tandem::planner::KinematicChain chain(*scene.robot.description, scene.robot.arm_base_link,
-                                              scene.robot.arm_tip_link, scene.robot.tool_offset);
-  if (seed.empty()) seed = pandaReady();
-  tandem::planner::IkOptions options;
-  options.time_budget_s = 0.0;  // no wall clock: the result depends on the inputs only
-  options.seed = 1;
-  const tandem::planner::IkResult ik =
-      tandem::planner::solveIkNearest(chain, scene.robot.base_pose.inverse() * X_W_tool,
-                                      chain.fromJointPositions(seed, tandem::planner::MissingJoint::zero), options);
-  if (!ik.solved()) throw std::runtime_error("tandem_test::armConfiguration: IK did not converge");
-  return chain.toJointPositions(ik.q);
 }
 
 }  // namespace tandem_test

@@ -3,6 +3,7 @@
 #include <tandem/planner/collision/collision_aware_ik.hpp>
 #include <tandem/planner/collision/collision_checker.hpp>
 #include <tandem/planner/collision/never_colliding.hpp>
+#include <tandem_test/arm_fixtures.hpp>
 #include <tandem_test/motion_fixtures.hpp>
 #include <tandem_test/scene_fixtures.hpp>
 

@@ -4,10 +4,10 @@
 // against the triangles of the draw list (Möller–Trumbore), so it sees
 // exactly the geometry the renderer rasterises. About 10^4 rays × every
 // triangle whose item's box the ray meets: milliseconds to seconds per pose.
-// Do not use it in planning; use VisibilityScorer.
+// Test support only (tandem_test_support_human); planning uses VisibilityScorer.
 #include <tandem/planner/human/visibility_score.hpp>
 
-namespace tandem::planner {
+namespace tandem_test {
 
 /// VisibilityScore of `object` at X_W_object (world) among `scene` (the item
 /// with the object's draw_id left out), by ray casting through the pixel
@@ -15,7 +15,9 @@ namespace tandem::planner {
 /// far plane (measured along the viewing axis, as the depth buffer does) do
 /// not count. Throws std::invalid_argument for a target without a mesh or a
 /// zero draw_id.
-[[nodiscard]] VisibilityScore rayCastVisibility(const twin::DrawList& scene, const VisibilityTarget& object,
-                                                const twin::Pose& X_W_object, const twin::Camera& eye);
+[[nodiscard]] tandem::planner::VisibilityScore rayCastVisibility(const tandem::twin::DrawList& scene,
+                                                                 const tandem::planner::VisibilityTarget& object,
+                                                                 const tandem::twin::Pose& X_W_object,
+                                                                 const tandem::twin::Camera& eye);
 
-}  // namespace tandem::planner
+}  // namespace tandem_test

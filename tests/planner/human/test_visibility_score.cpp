@@ -1,13 +1,12 @@
 // Rendered visibility scores (Pandey et al. 2012, §III-I): the analytic
 // projected area of a cube, occlusion, and agreement with the ray-cast
 // reference.
-#include <tandem/planner/human/visibility_reference.hpp>
 #include <tandem/planner/human/visibility_score.hpp>
-#include <tandem/planner/tasks/task_params.hpp>
 #include <tandem/twin/human_body.hpp>
 #include <tandem/twin/world.hpp>
 
 #include <tandem_test/scene_fixtures.hpp>
+#include <tandem_test/visibility_reference.hpp>
 
 #include <gtest/gtest.h>
 
@@ -18,6 +17,8 @@
 
 namespace tandem::planner {
 namespace {
+
+using tandem_test::rayCastVisibility;
 
 using twin::makePose;
 using twin::Pose;
@@ -105,10 +106,6 @@ TEST(VisibilityScore, VisibleFractionIsZeroBehindABoxAndOneInPlainView) {
   EXPECT_EQ(s.object_pixels, 0);
   EXPECT_DOUBLE_EQ(s.visible_fraction, 0.0);
   EXPECT_DOUBLE_EQ(s.score, 0.0);
-  // The hide task's band accepts it; make_accessible's does not.
-  EXPECT_TRUE(VisibleFractionBands{}.hide.contains(s.visible_fraction));
-  EXPECT_FALSE(VisibleFractionBands{}.make_accessible.contains(s.visible_fraction));
-  EXPECT_TRUE(VisibleFractionBands{}.make_accessible.contains(seen.visible_fraction));
 }
 
 TEST(VisibilityScore, AnOccluderEdgeOnTheLineOfSightHidesHalf) {

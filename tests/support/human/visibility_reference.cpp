@@ -1,7 +1,7 @@
 // The ray-cast reference for the rendered visibility scores; see
 // visibility_reference.hpp. Deliberately simple: no acceleration beyond one
 // box test per item and ray.
-#include <tandem/planner/human/visibility_reference.hpp>
+#include <tandem_test/visibility_reference.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,11 @@
 #include <stdexcept>
 #include <vector>
 
-namespace tandem::planner {
+namespace tandem_test {
+
+namespace twin = tandem::twin;
+using tandem::planner::VisibilityScore;
+using tandem::planner::VisibilityTarget;
 
 namespace {
 
@@ -125,4 +129,4 @@ VisibilityScore rayCastVisibility(const twin::DrawList& scene, const VisibilityT
   return s;
 }
 
-}  // namespace tandem::planner
+}  // namespace tandem_test

@@ -1,6 +1,6 @@
 // The demo sequence run through the protocol ends in the same world as run
 // against the in-process twin: the sequencer cannot tell the drivers apart.
-#include "served_twin.hpp"
+#include <tandem_test/served_twin.hpp>
 
 #include <tandem/behaviors/sequencer.hpp>
 #include <tandem/hw/twin_driver.hpp>

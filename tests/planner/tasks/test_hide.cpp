@@ -176,3 +176,14 @@ TEST_F(HideTest, FlatSearchGivesTheSamePlan) {
   EXPECT_EQ(*staged.plan->visible_fraction, *flat.plan->visible_fraction);
   EXPECT_GT(flat.expensive_checks, staged.expensive_checks);
 }
+
+// The visible-fraction bands of the tasks, on the two ends of the scale the
+// human module measures (a cube behind a wall: 0; in plain view: 1,
+// VisibilityScore.VisibleFractionIsZeroBehindABoxAndOneInPlainView).
+TEST(VisibleFractionBands, HideAcceptsAHiddenObjectAndMakeAccessibleOnlyASeenOne) {
+  const tp::VisibleFractionBands bands;
+  EXPECT_TRUE(bands.hide.contains(0.0));
+  EXPECT_FALSE(bands.hide.contains(1.0));
+  EXPECT_FALSE(bands.make_accessible.contains(0.0));
+  EXPECT_TRUE(bands.make_accessible.contains(1.0));
+}

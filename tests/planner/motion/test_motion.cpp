@@ -1,6 +1,7 @@
 // RRTConnect in joint space: dense re-validation, detours around obstacles,
 // determinism and failure reasons.
 #include <tandem/planner/motion/motion_planner.hpp>
+#include <tandem_test/arm_fixtures.hpp>
 #include <tandem_test/motion_fixtures.hpp>
 #include <tandem_test/scene_fixtures.hpp>
 

@@ -1,6 +1,5 @@
 // Alignment angles from the human's eye (Pandey et al. 2012, §III-F, §III-G).
 #include <tandem/planner/human/alignment.hpp>
-#include <tandem/planner/tasks/task_params.hpp>
 #include <tandem/twin/human_body.hpp>
 
 #include <gtest/gtest.h>
@@ -131,13 +130,15 @@ TEST(Alignment, TheWristBySameRuleWithItsApproachAxisAsFront) {
   AlignmentAngles a = wristAlignment(X_W_tcp, levelEye());
   EXPECT_NEAR(a.front_angle, 0.0, 1e-9);
   EXPECT_NEAR(a.top_angle, 0.0, 1e-9);
-  // Pointing 80° away about the vertical: outside show's ±75°.
+  // Pointing 80° away about the vertical: outside show's ±75° (its default
+  // wrist_alignment, HumanPerspectiveParams in tasks/task_params.hpp).
+  const AlignmentBounds show_wrist{75 * kDeg, 75 * kDeg};
   const Pose turned = makePose({0.8, 0.0, 1.2}, Eigen::Quaterniond(rot(80 * kDeg, Eigen::Vector3d::UnitZ()) * R));
   a = wristAlignment(turned, levelEye());
   EXPECT_NEAR(a.front_angle, 80 * kDeg, 1e-9);
-  EXPECT_FALSE(a.within(HumanPerspectiveParams{}.wrist_alignment));
+  EXPECT_FALSE(a.within(show_wrist));
   const AlignmentAngles inside{70 * kDeg, 74 * kDeg};
-  EXPECT_TRUE(inside.within(HumanPerspectiveParams{}.wrist_alignment));
+  EXPECT_TRUE(inside.within(show_wrist));
 }
 
 TEST(Alignment, DegenerateInputsThrow) {

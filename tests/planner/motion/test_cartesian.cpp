@@ -1,6 +1,7 @@
 // Straight-line Cartesian segments: the tool stays on the line, the end is
 // the goal, and obstacles, jumps and bad options are reported.
 #include <tandem/planner/motion/cartesian_path.hpp>
+#include <tandem_test/arm_fixtures.hpp>
 #include <tandem_test/motion_fixtures.hpp>
 #include <tandem_test/scene_fixtures.hpp>
 

@@ -1,4 +1,7 @@
+// straightLineValid (the planner's dense check) and the simple via-point
+// path and constant-speed timing kept as test references.
 #include <tandem/planner/motion/joint_path.hpp>
+#include <tandem_test/joint_path_reference.hpp>
 
 #include <gtest/gtest.h>
 
@@ -33,11 +36,11 @@ TEST(StraightLine, ChecksAtMostMaxStepApart) {
 }
 
 TEST(FindJointPath, GoesAroundTheObstacleThroughAViaPoint) {
-  tp::JointPathOptions o;
+  tandem_test::ViaPathOptions o;
   o.seed = 3;
   o.via_spread = 1.5;
   o.max_via_attempts = 200;
-  const auto path = tp::findJointPath(outsideDisc, v2(-1, 0), v2(1, 0), v2(-3, -3), v2(3, 3), o);
+  const auto path = tandem_test::findJointPath(outsideDisc, v2(-1, 0), v2(1, 0), v2(-3, -3), v2(3, 3), o);
   ASSERT_TRUE(path.has_value());
   ASSERT_EQ(path->size(), 3u);
   for (std::size_t k = 0; k + 1 < path->size(); ++k) {
@@ -48,29 +51,30 @@ TEST(FindJointPath, GoesAroundTheObstacleThroughAViaPoint) {
 }
 
 TEST(FindJointPath, SameSeedSamePath) {
-  tp::JointPathOptions o;
+  tandem_test::ViaPathOptions o;
   o.seed = 11;
   o.via_spread = 1.5;
   o.max_via_attempts = 200;
-  const auto a = tp::findJointPath(outsideDisc, v2(-1, 0), v2(1, 0), v2(-3, -3), v2(3, 3), o);
-  const auto b = tp::findJointPath(outsideDisc, v2(-1, 0), v2(1, 0), v2(-3, -3), v2(3, 3), o);
+  const auto a = tandem_test::findJointPath(outsideDisc, v2(-1, 0), v2(1, 0), v2(-3, -3), v2(3, 3), o);
+  const auto b = tandem_test::findJointPath(outsideDisc, v2(-1, 0), v2(1, 0), v2(-3, -3), v2(3, 3), o);
   ASSERT_TRUE(a && b);
   EXPECT_EQ((*a)[1], (*b)[1]);
 }
 
 TEST(FindJointPath, NoPathWhenAnEndIsInCollision) {
-  EXPECT_FALSE(tp::findJointPath(outsideDisc, v2(0, 0), v2(1, 0), v2(-3, -3), v2(3, 3), {}).has_value());
+  EXPECT_FALSE(tandem_test::findJointPath(outsideDisc, v2(0, 0), v2(1, 0), v2(-3, -3), v2(3, 3), {}).has_value());
 }
 
 TEST(FindJointPath, MismatchedSizesAreMisuse) {
-  EXPECT_THROW((void)tp::findJointPath(outsideDisc, v2(1, 1), Eigen::VectorXd::Ones(3), v2(-3, -3), v2(3, 3), {}),
-               std::invalid_argument);
+  EXPECT_THROW(
+      (void)tandem_test::findJointPath(outsideDisc, v2(1, 1), Eigen::VectorXd::Ones(3), v2(-3, -3), v2(3, 3), {}),
+      std::invalid_argument);
 }
 
 TEST(TimeParametrize, RespectsScaledVelocityLimits) {
   const std::vector<Eigen::VectorXd> waypoints{v2(0, 0), v2(1.0, 0.2), v2(1.0, 2.2)};
   const Eigen::VectorXd vmax = v2(2.0, 1.0);
-  const auto traj = tp::timeParametrize(waypoints, {"a", "b"}, vmax, 0.5, 0.05);
+  const auto traj = tandem_test::timeParametrize(waypoints, {"a", "b"}, vmax, 0.5, 0.05);
   ASSERT_EQ(traj.time_from_start.size(), 3u);
   EXPECT_DOUBLE_EQ(traj.time_from_start[0], 0.0);
   EXPECT_NEAR(traj.time_from_start[1], 1.0, 1e-12);        // joint a: 1 rad at 0.5 × 2 rad/s
@@ -79,6 +83,6 @@ TEST(TimeParametrize, RespectsScaledVelocityLimits) {
 }
 
 TEST(TimeParametrize, EverySegmentTakesAtLeastTheMinimum) {
-  const auto traj = tp::timeParametrize({v2(0, 0), v2(0, 0)}, {"a", "b"}, v2(1, 1), 0.5, 0.05);
+  const auto traj = tandem_test::timeParametrize({v2(0, 0), v2(0, 0)}, {"a", "b"}, v2(1, 1), 0.5, 0.05);
   EXPECT_NEAR(traj.duration(), 0.05, 1e-12);
 }
