@@ -2,6 +2,7 @@
 // World::robotContacts, leaves the world unchanged, follows its spec, sees
 // later changes of the world and checks the held object.
 #include <tandem/twin/world.hpp>
+#include <tandem_test/arm_fixtures.hpp>
 #include <tandem_test/scene_fixtures.hpp>
 
 #include "test_world_helpers.hpp"

@@ -1,6 +1,7 @@
 // World: the robot's contacts with margins and ignored bodies, and distances
 // between bodies, on the demo scenario and on tandem_test::tableScene().
 #include <tandem/twin/world.hpp>
+#include <tandem_test/arm_fixtures.hpp>
 #include <tandem_test/scene_fixtures.hpp>
 
 #include "test_world_helpers.hpp"
