@@ -80,6 +80,7 @@ tandem_planner_module(pregrasp
   SOURCES
     src/pregrasp/handle_grasps.cpp
     src/pregrasp/pregrasp_posture.cpp
+    src/pregrasp/posture_refinement.cpp
     src/pregrasp/pregrasp_setup.cpp
     src/pregrasp/pivot_path.cpp
     src/pregrasp/pivot_reach.cpp
