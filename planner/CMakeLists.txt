@@ -94,6 +94,8 @@ tandem_planner_module(tasks
     src/tasks/plan_annotations.cpp
     src/tasks/human_maps.cpp
     src/tasks/hold_in_space.cpp
+    src/tasks/hold_candidates.cpp
+    src/tasks/hold_checks.cpp
     src/tasks/show.cpp
     src/tasks/give.cpp
     src/tasks/hide.cpp
