@@ -104,6 +104,7 @@ tandem_planner_module(tasks
     src/tasks/pick_place_motion.cpp
     src/tasks/payload_margin.cpp
     src/tasks/pregrasp_rotate.cpp
+    src/tasks/pregrasp_rotate_motion.cpp
     src/tasks/pregrasp_turning.cpp
 )
 # OMPL 1.5 exports no target, and its OMPL_LIBRARIES also names Boost's

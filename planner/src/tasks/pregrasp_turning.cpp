@@ -87,12 +87,17 @@ struct TurnFailure {
   std::string detail;
 };
 
-/// One turn a0 → a1 from q_prev, or nullopt with `fail` set to the furthest
-/// stage any grasp reached.
-std::optional<TurnMotion> planOneTurn(PregraspContext& ctx, const PivotFrames& f,
-                                      const std::vector<std::size_t>& grasp_ids, double a0, double a1,
-                                      const Eigen::VectorXd& q_prev, TurningStages& st, TurnFailure& fail,
-                                      ReachMemo* memo) {
+/// One turn, or why not.
+struct OneTurnResult {
+  std::optional<TurnMotion> turn;
+  TurnFailure failure;  ///< when !turn: the furthest stage any grasp reached
+};
+
+/// One turn a0 → a1 from q_prev.
+OneTurnResult planOneTurn(PregraspContext& ctx, const PivotFrames& f, const std::vector<std::size_t>& grasp_ids,
+                          double a0, double a1, const Eigen::VectorXd& q_prev, TurningStages& st, ReachMemo* memo) {
+  OneTurnResult result;
+  TurnFailure& fail = result.failure;
   const PregraspRotateParams& P = ctx.request.pregrasp_rotate;
   MotionContext& motion = ctx.motion;
   ArmChecker& chk = motion.checker;
@@ -205,14 +210,15 @@ std::optional<TurnMotion> planOneTurn(PregraspContext& ctx, const PivotFrames& f
         t.approach = joined(std::move(*path), straight);
         t.pivot = pivot.track.waypoints;
         t.retreat = retreat.waypoints;
-        return t;
+        result.turn = std::move(t);
+        return result;
       }
     }
   }
   if (depth == 0)
     fail = {"no turning grasp reachable",
             "no IK solution can turn the object " + degrees(a0) + " → " + degrees(a1) + " deg"};
-  return std::nullopt;
+  return result;
 }
 
 }  // namespace
@@ -250,15 +256,14 @@ std::vector<std::size_t> turningGrasps(const PregraspContext& ctx, const std::ve
   return out;
 }
 
-std::optional<std::vector<TurnMotion>> planTurns(PregraspContext& ctx, const PivotFrames& f,
-                                                 const std::vector<std::size_t>& grasp_ids, double target,
-                                                 TurningStages& st, std::string& why, bool& unreachable) {
+TurnsResult planTurns(PregraspContext& ctx, const PivotFrames& f, const std::vector<std::size_t>& grasp_ids,
+                      double target, TurningStages& st) {
   const PregraspRotateParams& P = ctx.request.pregrasp_rotate;
-  unreachable = false;
+  TurnsResult result;
   if (grasp_ids.empty()) {
-    unreachable = true;
-    why = "no turning grasp: the object has no gripper grasp besides the handle that clears the support";
-    return std::nullopt;
+    result.no_turning_grasp_reachable = true;
+    result.why = "no turning grasp: the object has no gripper grasp besides the handle that clears the support";
+    return result;
   }
   TurnFailure fail;
   std::size_t failed_turn = 0;
@@ -269,24 +274,28 @@ std::optional<std::vector<TurnMotion>> planTurns(PregraspContext& ctx, const Piv
     for (std::size_t i = 0; i < n; ++i) {
       const double a0 = target * static_cast<double>(i) / static_cast<double>(n);
       const double a1 = target * static_cast<double>(i + 1) / static_cast<double>(n);
-      std::optional<TurnMotion> t = planOneTurn(ctx, f, grasp_ids, a0, a1, q_prev, st, fail, i == 0 ? &memo : nullptr);
-      if (!t) {
+      OneTurnResult t = planOneTurn(ctx, f, grasp_ids, a0, a1, q_prev, st, i == 0 ? &memo : nullptr);
+      if (!t.turn) {
+        fail = std::move(t.failure);
         failed_turn = i + 1;
         break;
       }
-      q_prev = t->retreat.back();
-      turns.push_back(std::move(*t));
+      q_prev = t.turn->retreat.back();
+      turns.push_back(std::move(*t.turn));
     }
-    if (turns.size() == n) return turns;
+    if (turns.size() == n) {
+      result.turns = std::move(turns);
+      return result;
+    }
     const bool last = n == std::max<std::size_t>(P.max_turns, 1);
     if (last) {
-      why = fail.stage + " (turning " + degrees(target) + " deg in " + std::to_string(n) + " turn" +
-            (n == 1 ? "" : "s") + ", turn " + std::to_string(failed_turn) + "): " + fail.detail;
+      result.why = fail.stage + " (turning " + degrees(target) + " deg in " + std::to_string(n) + " turn" +
+                   (n == 1 ? "" : "s") + ", turn " + std::to_string(failed_turn) + "): " + fail.detail;
     }
   }
   // Every target's first turn starts where the object stands: when no
   // turning grasp can be approached there at all, no target can be turned to.
-  unreachable = true;
+  bool unreachable = true;
   const std::size_t n_grasps = std::min(grasp_ids.size(), P.max_turning_grasps);
   const twin::GripperSpec& gripper = ctx.motion.checker.world().scene().robot.gripper;
   for (std::size_t gi = 0; gi < n_grasps && unreachable; ++gi) {
@@ -304,7 +313,8 @@ std::optional<std::vector<TurnMotion>> planTurns(PregraspContext& ctx, const Piv
       }
     }
   }
-  return std::nullopt;
+  result.no_turning_grasp_reachable = unreachable;
+  return result;
 }
 
 }  // namespace tandem::planner::detail

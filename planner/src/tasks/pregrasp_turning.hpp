@@ -63,16 +63,21 @@ struct TurningStages {
                                                      const std::vector<const GripperGrasp*>& handle,
                                                      StageReport& stage);
 
+/// The turns of planTurns, or why there are none.
+struct TurnsResult {
+  std::optional<std::vector<TurnMotion>> turns;
+  std::string why;  ///< when !turns: the failing stage and the angle
+  /// When !turns: no turning grasp could even be reached where the object
+  /// stands, so no other target angle can help.
+  bool no_turning_grasp_reachable{false};
+};
+
 /// The turns taking the object from angle 0 to `target` (rad) with the
 /// turning grasps `grasp_ids`: one turn, else 2 … max_turns equal turns
 /// (a regrasp between them when the wrist's range or the reach is not enough
 /// for one). The first turn starts at ctx.motion.q_start, each later one at
-/// the previous retreat. std::nullopt, with `why` naming the stage and the
-/// angle, when none works; `unreachable` is then set when no turning grasp
-/// could even be reached where the object stands (no other target helps).
-/// The world is left as found.
-[[nodiscard]] std::optional<std::vector<TurnMotion>> planTurns(PregraspContext& ctx, const PivotFrames& f,
-                                                               const std::vector<std::size_t>& grasp_ids, double target,
-                                                               TurningStages& st, std::string& why, bool& unreachable);
+/// the previous retreat. The world is left as found.
+[[nodiscard]] TurnsResult planTurns(PregraspContext& ctx, const PivotFrames& f,
+                                    const std::vector<std::size_t>& grasp_ids, double target, TurningStages& st);
 
 }  // namespace tandem::planner::detail
