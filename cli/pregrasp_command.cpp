@@ -9,7 +9,7 @@
 #include <tandem/planner/collision/collision_checker.hpp>
 #include <tandem/planner/object/knowledge_cache.hpp>
 #include <tandem/planner/object/object_knowledge.hpp>
-#include <tandem/planner/pregrasp/pivot_reach.hpp>
+#include <tandem/planner/pregrasp/direct_grasp.hpp>
 #include <tandem/planner/pregrasp/pregrasp_setup.hpp>
 #include <tandem/planner/tasks/planner.hpp>
 #include <tandem/planner/tasks/task_params.hpp>
@@ -22,11 +22,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <numbers>
 #include <optional>
-#include <set>
 
 namespace tandem::cli {
 
@@ -62,10 +62,6 @@ std::string costName(const PostureCost& c) {
 }
 
 double wrapAngle(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
-
-/// Lifting succeeds when a posture was found and it holds the object's
-/// weight within every joint's effort limit.
-bool liftable(const PregraspResult& r) { return r.refined && r.refined->payload_margin_kg >= 0.0; }
 
 struct Context {
   const twin::Scenario& scenario;
@@ -158,40 +154,20 @@ twin::Scene turnedScene(const twin::Scene& scene, const std::string& object, dou
   return out;
 }
 
-/// Direct grasping as the task needs it: a liftable handle posture at the
-/// current angle whose straight approach (planner::approachToGrasp, the
-/// task's reach check: gripper open, the object where it stands, contacts
-/// at the grasp margin) is collision-free. The refined posture is checked,
-/// then the global selection's pick when the refinement moved.
-bool directExecutable(const Context& ctx, const planner::PivotSetup& setup, const PregraspResult& r,
-                      const twin::Pose& X_W_object, std::string& why) {
-  if (!liftable(r)) {
-    why = r.refined ? "payload margin below zero" : (r.reason.empty() ? "no handle posture" : r.reason);
-    return false;
-  }
+/// Direct grasping of the object turned by `heading` (setup) standing at
+/// X_W_object, checked as the pregrasp_rotate task's reach check does.
+planner::DirectGraspResult directGrasp(const Context& ctx, const planner::PivotSetup& setup,
+                                       const PregraspOptions& options, const twin::Pose& X_W_object) {
   const planner::MotionParams motion;
-  planner::ArmChecker& arm = ctx.checker.arm();
-  twin::World& world = ctx.checker.world();
-  const std::string object = ctx.object;
-  const twin::Pose saved = world.objectPose(object);
-  const std::set<std::string> ignored = arm.ignored();
-  const double margin = arm.margin();
-  world.setObjectPose(object, X_W_object);
-  arm.setIgnored({});
-  arm.setMargin(motion.grasp_margin);
-  bool ok = false;
-  for (const auto* p : {&*r.refined, r.initial ? &*r.initial : nullptr}) {
-    if (!p || ok || p->payload_margin_kg < 0.0) continue;
-    const twin::Pose X_base_tool = planner::graspTarget(setup, p->object_angle, p->grasp_index, ctx.base.gravity_base);
-    const planner::PoseTrackResult a = planner::approachToGrasp(ctx.ik, X_base_tool, motion.approach_distance, p->q,
-                                                                [&](const Eigen::VectorXd& q) { return arm.valid(q); });
-    ok = a.solved();
-    if (!ok) why = "the straight approach to the handle fails (" + a.reason + ")";
-  }
-  arm.setIgnored(ignored);
-  arm.setMargin(margin);
-  world.setObjectPose(object, saved);
-  return ok;
+  return planner::checkDirectGrasp(ctx.ik, setup, options, ctx.checker, ctx.object, X_W_object,
+                                   {motion.approach_distance, motion.grasp_margin});
+}
+
+/// The direct check's JSON: the posture and, when it fails, why.
+nlohmann::json directJson(const Context& ctx, const planner::DirectGraspResult& d) {
+  nlohmann::json j = resultJson(ctx, d.posture);
+  if (!d.success) j["failure"] = d.failure;
+  return j;
 }
 
 double median(std::vector<double> v) {
@@ -199,6 +175,181 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// Plans pregrasp_rotate with the object first turned by a heading (rad).
+using RotationPlanner = std::function<planner::PlanResult(double heading)>;
+
+/// The human-readable summary of the posture at the scenario's orientation.
+void printSummary(const Context& ctx, const std::string& cost, std::size_t grasp_count, const PregraspResult& result,
+                  const planner::DirectGraspResult& direct, const planner::PlanResult& rotation0) {
+  std::printf("tandem pregrasp: %s in %s, cost %s, %zu handle grasps of %zu\n", ctx.object.c_str(),
+              ctx.scenario.source_path.c_str(), cost.c_str(), ctx.base.grasp_ids.size(), grasp_count);
+  if (result.initial) printPosture(ctx, "initial", *result.initial, "");
+  if (result.refined) {
+    printPosture(ctx, "refined", *result.refined, ", " + std::to_string(result.steps.size()) + " gradient steps");
+  }
+  if (!result.reason.empty()) std::printf("  no grasping posture: %s\n", result.reason.c_str());
+  if (direct.posture.refined) {
+    printPosture(ctx, "direct", *direct.posture.refined,
+                 ", " + std::to_string(direct.posture.steps.size()) + " gradient steps, no rotation");
+  } else {
+    std::printf("  direct   no grasping posture without rotation: %s\n", direct.posture.reason.c_str());
+  }
+  if (!direct.success) std::printf("  direct grasping fails: %s\n", direct.failure.c_str());
+  if (!rotation0.ok()) {
+    std::printf("  pregrasp_rotate plan: fails: %s\n", rotation0.reason.c_str());
+  } else if (rotation0.plan->turning_grasps.empty()) {
+    std::printf("  pregrasp_rotate plan: ok, object angle %.2f deg, the handle grasped where it stands\n",
+                rotation0.plan->object_angle * kDeg);
+  } else {
+    std::printf(
+        "  pregrasp_rotate plan: ok, object angle %.2f deg, a turning grasp turned it %.1f deg in %zu "
+        "turn(s) first\n",
+        rotation0.plan->object_angle * kDeg, rotation0.plan->turned_angle * kDeg,
+        rotation0.plan->turning_grasps.size());
+  }
+}
+
+/// One heading of the sweep: direct grasping against pre-grasp rotation.
+struct SweepRow {
+  nlohmann::json json;
+  bool direct_success{false};
+  bool rotation_success{false};
+};
+
+/// `known` is the rotation plan at this heading when already made (null: plan it).
+SweepRow sweepOrientation(const Context& ctx, const PregraspOptions& options, double heading,
+                          const planner::PlanResult* known, const RotationPlanner& planRotation, bool print) {
+  const twin::Scene turned_scene = turnedScene(ctx.scenario.scene, ctx.object, heading);
+  const planner::DirectGraspResult direct =
+      directGrasp(ctx, turned(ctx, heading), options, turned_scene.findObject(ctx.object)->pose);
+  const planner::PlanResult rotation = known ? *known : planRotation(heading);
+  SweepRow row;
+  row.direct_success = direct.success;
+  row.rotation_success = rotation.ok();
+  row.json = {{"heading_deg", heading * kDeg},
+              {"direct", directJson(ctx, direct)},
+              {"rotation", rotationJson(rotation)},
+              {"direct_success", direct.success},
+              {"rotation_success", rotation.ok()}};
+  if (print) {
+    std::printf("  heading %6.1f deg: direct %s, rotation %s", heading * kDeg, direct.success ? "ok" : "fails",
+                rotation.ok() ? "ok" : "fails");
+    if (rotation.ok() && !rotation.plan->turning_grasps.empty()) {
+      std::printf(" (turning grasp turned it %.1f deg in %zu turn%s first)", rotation.plan->turned_angle * kDeg,
+                  rotation.plan->turning_grasps.size(), rotation.plan->turning_grasps.size() == 1 ? "" : "s");
+    } else if (!rotation.ok()) {
+      std::printf(": %s", rotation.reason.c_str());
+    }
+    std::printf("\n");
+  }
+  return row;
+}
+
+double headingOf(std::uint64_t k, std::uint64_t n) {
+  return 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(n);
+}
+
+/// Chang & Pollard's Fig. 3 comparison over n headings: the payload-margin
+/// optima (`payload_optima`, one per heading) against the optima of the
+/// single weakest joint's torque: --cost joint:N when given, else the joint
+/// that limits the payload-margin optima most often (§IV-B).
+nlohmann::json compareCosts(const Context& ctx, const PregraspOptions& options, std::uint64_t n,
+                            const std::vector<PregraspResult>& payload_optima, bool print) {
+  std::map<int, int> limiting;
+  for (const auto& r : payload_optima) {
+    if (r.refined) ++limiting[r.refined->limiting_joint];
+  }
+  int weakest = -1;
+  for (const auto& [joint, count] : limiting) {
+    if (weakest < 0 || count > limiting[weakest]) weakest = joint;
+  }
+  if (options.cost.kind == PostureCostKind::joint_torque) weakest = options.cost.joint;
+  nlohmann::json rows = nlohmann::json::array();
+  std::vector<double> differences;
+  std::map<int, int> joint_cost_limiting;
+  for (std::uint64_t k = 0; k < n && weakest >= 0; ++k) {
+    const double heading = headingOf(k, n);
+    PregraspOptions joint_options = options;
+    joint_options.cost = {PostureCostKind::joint_torque, weakest};
+    const PregraspResult joint = optimize(ctx, turned(ctx, heading), joint_options, false);
+    const PregraspResult& payload = payload_optima[k];
+    nlohmann::json row = {{"heading_deg", heading * kDeg}};
+    if (payload.refined && joint.refined) {
+      const double d = wrapAngle(joint.refined->object_angle - payload.refined->object_angle) * kDeg;
+      differences.push_back(std::abs(d));
+      ++joint_cost_limiting[joint.refined->limiting_joint + 1];
+      row.update({{"payload_angle_deg", payload.refined->object_angle * kDeg},
+                  {"payload_margin_kg", payload.refined->payload_margin_kg},
+                  {"payload_limiting_joint", payload.refined->limiting_joint + 1},
+                  {"joint_angle_deg", joint.refined->object_angle * kDeg},
+                  {"joint_payload_margin_kg", joint.refined->payload_margin_kg},
+                  {"joint_limiting_joint", joint.refined->limiting_joint + 1},
+                  {"difference_deg", d}});
+    }
+    rows.push_back(row);
+  }
+  nlohmann::json counts = nlohmann::json::object();
+  for (const auto& [joint, count] : limiting) counts[std::to_string(joint + 1)] = count;
+  nlohmann::json joint_counts = nlohmann::json::object();
+  for (const auto& [joint, count] : joint_cost_limiting) joint_counts[std::to_string(joint)] = count;
+  const double max_diff = differences.empty() ? 0.0 : *std::max_element(differences.begin(), differences.end());
+  double mean_diff = 0.0;
+  for (const double d : differences) mean_diff += d / static_cast<double>(differences.size());
+  if (print) {
+    std::printf("compare costs: payload-margin optima limited by");
+    for (const auto& [joint, count] : limiting) std::printf(" joint %d ×%d", joint + 1, count);
+    std::printf(
+        "; single-joint cost on joint %d: object angles differ by %.1f deg on average (median %.1f, "
+        "max %.1f) over %zu orientations\n",
+        weakest + 1, mean_diff, median(differences), max_diff, differences.size());
+  }
+  return {{"weakest_joint", weakest + 1},
+          {"payload_limiting_joint_counts", counts},
+          {"joint_cost_limiting_joint_counts", joint_counts},
+          {"compared", differences.size()},
+          {"mean_abs_difference_deg", mean_diff},
+          {"median_abs_difference_deg", median(differences)},
+          {"max_abs_difference_deg", max_diff},
+          {"per_orientation", rows}};
+}
+
+/// --sweep N (direct grasping against pre-grasp rotation over N headings)
+/// and --compare-costs (over N headings, 1 without --sweep), into `out`.
+void sweepAndCompare(const Context& ctx, const PregraspOptions& options, std::optional<std::uint64_t> sweep,
+                     bool compare, const planner::PlanResult& rotation0, const RotationPlanner& planRotation,
+                     bool print, nlohmann::json& out) {
+  const std::uint64_t n = sweep.value_or(1);
+  int direct_ok = 0;
+  int rotation_ok = 0;
+  nlohmann::json per = nlohmann::json::array();
+  std::vector<PregraspResult> payload_optima;
+  PregraspOptions payload_options = options;
+  payload_options.cost = {PostureCostKind::payload_margin, -1};
+  for (std::uint64_t k = 0; k < n; ++k) {
+    const double heading = headingOf(k, n);
+    if (sweep) {
+      SweepRow row = sweepOrientation(ctx, options, heading, k == 0 ? &rotation0 : nullptr, planRotation, print);
+      direct_ok += row.direct_success ? 1 : 0;
+      rotation_ok += row.rotation_success ? 1 : 0;
+      per.push_back(std::move(row.json));
+    }
+    // The optimizer's own optimum (Fig. 3), not the pivotable posture.
+    if (compare) payload_optima.push_back(optimize(ctx, turned(ctx, heading), payload_options, false));
+  }
+  if (sweep) {
+    out["sweep"] = {{"orientations", n},
+                    {"direct_success", direct_ok},
+                    {"rotation_success", rotation_ok},
+                    {"per_orientation", per}};
+    if (print) {
+      std::printf("sweep: %llu orientations, direct grasping %d/%llu, pre-grasp rotation %d/%llu\n",
+                  static_cast<unsigned long long>(n), direct_ok, static_cast<unsigned long long>(n), rotation_ok,
+                  static_cast<unsigned long long>(n));
+    }
+  }
+  if (compare) out["compare_costs"] = compareCosts(ctx, options, n, payload_optima, print);
 }
 
 }  // namespace
@@ -272,7 +423,7 @@ int pregraspCommand(const std::vector<std::string>& raw) {
   request.object = object->name;
   request.seed = scenario.seed;
   if (options.cost.kind == PostureCostKind::joint_torque) request.pregrasp_rotate.cost_joint = options.cost.joint + 1;
-  auto planRotation = [&](double heading) {
+  const RotationPlanner planRotation = [&](double heading) {
     const twin::World belief(heading == 0.0 ? scene : turnedScene(scene, object->name, heading));
     return task_planner.plan(request, belief);
   };
@@ -282,167 +433,22 @@ int pregraspCommand(const std::vector<std::string>& raw) {
   options.refine_candidates = kRefineCandidates;
 
   const PregraspResult result = optimize(ctx, ctx.base.setup, options, false);
-  const PregraspResult direct = optimize(ctx, ctx.base.setup, options, true);
+  const planner::DirectGraspResult direct = directGrasp(ctx, ctx.base.setup, options, object->pose);
   nlohmann::json out;
   out["scenario"] = scenario.source_path;
   out["object"] = object->name;
   out["cost_function"] = costName(options.cost);
   out["handle_grasps"] = ctx.base.grasp_ids.size();
   out.update(resultJson(ctx, result));
-  out["direct"] = resultJson(ctx, direct);
-  std::string direct_why;
-  out["direct"]["success"] = directExecutable(ctx, ctx.base.setup, direct, object->pose, direct_why);
-  if (!direct_why.empty() && !out["direct"]["success"].get<bool>()) out["direct"]["failure"] = direct_why;
+  out["direct"] = directJson(ctx, direct);
+  out["direct"]["success"] = direct.success;
   const planner::PlanResult rotation0 = planRotation(0.0);
   out["rotation"] = rotationJson(rotation0);
   out["rotation_success"] = rotation0.ok();
-  if (!json) {
-    std::printf("tandem pregrasp: %s in %s, cost %s, %zu handle grasps of %zu\n", object->name.c_str(),
-                scenario.source_path.c_str(), costName(options.cost).c_str(), ctx.base.grasp_ids.size(),
-                knowledge.grasps.size());
-    if (result.initial) printPosture(ctx, "initial", *result.initial, "");
-    if (result.refined) {
-      printPosture(ctx, "refined", *result.refined, ", " + std::to_string(result.steps.size()) + " gradient steps");
-    }
-    if (!result.reason.empty()) std::printf("  no grasping posture: %s\n", result.reason.c_str());
-    if (direct.refined) {
-      printPosture(ctx, "direct", *direct.refined,
-                   ", " + std::to_string(direct.steps.size()) + " gradient steps, no rotation");
-    } else {
-      std::printf("  direct   no grasping posture without rotation: %s\n", direct.reason.c_str());
-    }
-    if (!out["direct"]["success"].get<bool>()) std::printf("  direct grasping fails: %s\n", direct_why.c_str());
-    if (!rotation0.ok()) {
-      std::printf("  pregrasp_rotate plan: fails: %s\n", rotation0.reason.c_str());
-    } else if (rotation0.plan->turning_grasps.empty()) {
-      std::printf("  pregrasp_rotate plan: ok, object angle %.2f deg, the handle grasped where it stands\n",
-                  rotation0.plan->object_angle * kDeg);
-    } else {
-      std::printf(
-          "  pregrasp_rotate plan: ok, object angle %.2f deg, a turning grasp turned it %.1f deg in %zu "
-          "turn(s) first\n",
-          rotation0.plan->object_angle * kDeg, rotation0.plan->turned_angle * kDeg,
-          rotation0.plan->turning_grasps.size());
-    }
-  }
+  if (!json) printSummary(ctx, costName(options.cost), knowledge.grasps.size(), result, direct, rotation0);
 
   const bool compare = args.has("--compare-costs");
-  if (sweep || compare) {
-    const std::uint64_t n = sweep.value_or(1);
-    int direct_ok = 0;
-    int rotation_ok = 0;
-    nlohmann::json per = nlohmann::json::array();
-    std::vector<PregraspResult> payload_optima;
-    PregraspOptions payload_options = options;
-    payload_options.cost = {PostureCostKind::payload_margin, -1};
-    for (std::uint64_t k = 0; k < n; ++k) {
-      const double heading = 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(n);
-      const planner::PivotSetup setup = turned(ctx, heading);
-      if (sweep) {
-        const twin::Scene turned_scene = turnedScene(scene, object->name, heading);
-        const PregraspResult direct_k = optimize(ctx, setup, options, true);
-        std::string why;
-        const bool direct_success =
-            directExecutable(ctx, setup, direct_k, turned_scene.findObject(object->name)->pose, why);
-        const planner::PlanResult rotation = k == 0 ? rotation0 : planRotation(heading);
-        direct_ok += direct_success ? 1 : 0;
-        rotation_ok += rotation.ok() ? 1 : 0;
-        nlohmann::json direct_json = resultJson(ctx, direct_k);
-        if (!direct_success) direct_json["failure"] = why;
-        per.push_back({{"heading_deg", heading * kDeg},
-                       {"direct", direct_json},
-                       {"rotation", rotationJson(rotation)},
-                       {"direct_success", direct_success},
-                       {"rotation_success", rotation.ok()}});
-        if (!json) {
-          std::printf("  heading %6.1f deg: direct %s, rotation %s", heading * kDeg, direct_success ? "ok" : "fails",
-                      rotation.ok() ? "ok" : "fails");
-          if (rotation.ok() && !rotation.plan->turning_grasps.empty()) {
-            std::printf(" (turning grasp turned it %.1f deg in %zu turn%s first)", rotation.plan->turned_angle * kDeg,
-                        rotation.plan->turning_grasps.size(), rotation.plan->turning_grasps.size() == 1 ? "" : "s");
-          } else if (!rotation.ok()) {
-            std::printf(": %s", rotation.reason.c_str());
-          }
-          std::printf("\n");
-        }
-      }
-      if (compare) {
-        // The optimizer's own optimum (Fig. 3), not the pivotable posture.
-        payload_optima.push_back(optimize(ctx, setup, payload_options, false));
-      }
-    }
-    if (sweep) {
-      out["sweep"] = {{"orientations", n},
-                      {"direct_success", direct_ok},
-                      {"rotation_success", rotation_ok},
-                      {"per_orientation", per}};
-      if (!json) {
-        std::printf("sweep: %llu orientations, direct grasping %d/%llu, pre-grasp rotation %d/%llu\n",
-                    static_cast<unsigned long long>(n), direct_ok, static_cast<unsigned long long>(n), rotation_ok,
-                    static_cast<unsigned long long>(n));
-      }
-    }
-    if (compare) {
-      // The weakest joint: --cost joint:N when given, else the joint that
-      // limits the payload-margin optima most often (Chang & Pollard §IV-B).
-      std::map<int, int> limiting;
-      for (const auto& r : payload_optima) {
-        if (r.refined) ++limiting[r.refined->limiting_joint];
-      }
-      int weakest = -1;
-      for (const auto& [joint, count] : limiting) {
-        if (weakest < 0 || count > limiting[weakest]) weakest = joint;
-      }
-      if (options.cost.kind == PostureCostKind::joint_torque) weakest = options.cost.joint;
-      nlohmann::json rows = nlohmann::json::array();
-      std::vector<double> differences;
-      std::map<int, int> joint_cost_limiting;
-      for (std::uint64_t k = 0; k < n && weakest >= 0; ++k) {
-        const double heading = 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(n);
-        PregraspOptions joint_options = options;
-        joint_options.cost = {PostureCostKind::joint_torque, weakest};
-        const PregraspResult joint = optimize(ctx, turned(ctx, heading), joint_options, false);
-        const PregraspResult& payload = payload_optima[k];
-        nlohmann::json row = {{"heading_deg", heading * kDeg}};
-        if (payload.refined && joint.refined) {
-          const double d = wrapAngle(joint.refined->object_angle - payload.refined->object_angle) * kDeg;
-          differences.push_back(std::abs(d));
-          ++joint_cost_limiting[joint.refined->limiting_joint + 1];
-          row.update({{"payload_angle_deg", payload.refined->object_angle * kDeg},
-                      {"payload_margin_kg", payload.refined->payload_margin_kg},
-                      {"payload_limiting_joint", payload.refined->limiting_joint + 1},
-                      {"joint_angle_deg", joint.refined->object_angle * kDeg},
-                      {"joint_payload_margin_kg", joint.refined->payload_margin_kg},
-                      {"joint_limiting_joint", joint.refined->limiting_joint + 1},
-                      {"difference_deg", d}});
-        }
-        rows.push_back(row);
-      }
-      nlohmann::json counts = nlohmann::json::object();
-      for (const auto& [joint, count] : limiting) counts[std::to_string(joint + 1)] = count;
-      nlohmann::json joint_counts = nlohmann::json::object();
-      for (const auto& [joint, count] : joint_cost_limiting) joint_counts[std::to_string(joint)] = count;
-      const double max_diff = differences.empty() ? 0.0 : *std::max_element(differences.begin(), differences.end());
-      double mean_diff = 0.0;
-      for (const double d : differences) mean_diff += d / static_cast<double>(differences.size());
-      out["compare_costs"] = {{"weakest_joint", weakest + 1},
-                              {"payload_limiting_joint_counts", counts},
-                              {"joint_cost_limiting_joint_counts", joint_counts},
-                              {"compared", differences.size()},
-                              {"mean_abs_difference_deg", mean_diff},
-                              {"median_abs_difference_deg", median(differences)},
-                              {"max_abs_difference_deg", max_diff},
-                              {"per_orientation", rows}};
-      if (!json) {
-        std::printf("compare costs: payload-margin optima limited by");
-        for (const auto& [joint, count] : limiting) std::printf(" joint %d ×%d", joint + 1, count);
-        std::printf(
-            "; single-joint cost on joint %d: object angles differ by %.1f deg on average (median %.1f, "
-            "max %.1f) over %zu orientations\n",
-            weakest + 1, mean_diff, median(differences), max_diff, differences.size());
-      }
-    }
-  }
+  if (sweep || compare) sweepAndCompare(ctx, options, sweep, compare, rotation0, planRotation, !json, out);
   if (json) std::cout << out.dump(2) << "\n";
   return result.refined || sweep ? 0 : 1;
 }

@@ -82,6 +82,7 @@ tandem_planner_module(pregrasp
     src/pregrasp/pregrasp_posture.cpp
     src/pregrasp/posture_refinement.cpp
     src/pregrasp/pregrasp_setup.cpp
+    src/pregrasp/direct_grasp.cpp
     src/pregrasp/pivot_path.cpp
     src/pregrasp/pivot_reach.cpp
 )

@@ -59,6 +59,7 @@ tandem_add_test_suite(tandem_planner_tests
   planner/test_show.cpp
   planner/test_give.cpp
   planner/test_pregrasp_sweep_agreement.cpp
+  planner/test_direct_grasp.cpp
   planner/test_pregrasp_posture.cpp
   planner/test_robot_model.cpp
   planner/test_simultaneous_grasps.cpp
