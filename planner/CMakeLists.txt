@@ -79,7 +79,9 @@ tandem_planner_module(pregrasp
   SOURCES
     src/pregrasp/handle_grasps.cpp
     src/pregrasp/pregrasp_posture.cpp
+    src/pregrasp/posture_refinement.cpp
     src/pregrasp/pregrasp_setup.cpp
+    src/pregrasp/direct_grasp.cpp
     src/pregrasp/pivot_path.cpp
     src/pregrasp/pivot_reach.cpp
 )
@@ -92,6 +94,8 @@ tandem_planner_module(tasks
     src/tasks/plan_annotations.cpp
     src/tasks/human_maps.cpp
     src/tasks/hold_in_space.cpp
+    src/tasks/hold_candidates.cpp
+    src/tasks/hold_checks.cpp
     src/tasks/show.cpp
     src/tasks/give.cpp
     src/tasks/hide.cpp
@@ -100,6 +104,7 @@ tandem_planner_module(tasks
     src/tasks/pick_place_motion.cpp
     src/tasks/payload_margin.cpp
     src/tasks/pregrasp_rotate.cpp
+    src/tasks/pregrasp_rotate_motion.cpp
     src/tasks/pregrasp_turning.cpp
 )
 # OMPL 1.5 exports no target, and its OMPL_LIBRARIES also names Boost's

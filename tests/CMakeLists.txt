@@ -101,6 +101,7 @@ target_link_libraries(tandem_planner_human_tests PRIVATE tandem_test_support_hum
 
 # --- planner/pregrasp (uses motion, collision, kinematics, object) ------------
 tandem_add_planner_test_suite(pregrasp
+  planner/pregrasp/test_direct_grasp.cpp
   planner/pregrasp/test_handle_grasps.cpp
   planner/pregrasp/test_pivot_path.cpp
   planner/pregrasp/test_pregrasp_posture.cpp
