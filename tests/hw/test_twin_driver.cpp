@@ -15,6 +15,7 @@ namespace tandem::hw {
 namespace {
 
 using tandem_test::configurations;
+using tandem_test::Configurations;
 using tandem_test::kCubeRestZ;
 using tandem_test::kCubeSize;
 using tandem_test::through;
