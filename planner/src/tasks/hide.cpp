@@ -69,8 +69,6 @@ std::string fraction(double f) {
   return out.str();
 }
 
-/// No EGL context for the visibility render: the plan fails with the reason.
-
 class HideSearch {
  public:
   HideSearch(HideContext& ctx, const MightabilityMap& map)

@@ -328,6 +328,7 @@ PlanResult planMakeAccessible(TaskContext& ctx) {
   const auto t_start = std::chrono::steady_clock::now();
   PlanResult result;
   if (ctx.knowledge.placements.empty()) {
+    // No candidate can exist: infeasible, though no stage ran.
     result.reason = "make_accessible: the " + ctx.object.name + " has no stable placement to put it down in";
     return result;
   }

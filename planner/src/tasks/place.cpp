@@ -170,6 +170,7 @@ PlanResult planPlaceTask(PlaceContext& ctx) {
   const auto top = std::find_if(tops.begin(), tops.end(), [&](const twin::SupportTop& t) { return t.body == body; });
   if (top == tops.end()) {
     // The scenario loader accepts an object as the support; its top is not planned on yet.
+    result.status = PlanStatus::precondition;
     result.reason = "place: '" + ctx.request.support + "' has no support top to place on (only supports are planned)";
     return result;
   }

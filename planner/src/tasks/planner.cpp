@@ -3,7 +3,10 @@
 #include "plan_annotations.hpp"
 #include "tasks.hpp"
 
+#include <tandem/planner/collision/never_colliding.hpp>
 #include <tandem/planner/human/visibility_score.hpp>
+#include <tandem/planner/kinematics/panda_ik.hpp>
+#include <tandem/planner/kinematics/robot_model.hpp>
 #include <tandem/planner/object/knowledge_cache.hpp>
 
 #include <stdexcept>
@@ -25,17 +28,35 @@ Eigen::VectorXd velocityLimits(const twin::RobotDescription& robot, const Kinema
   return v;
 }
 
+/// A failure decided before any search ran: no stages, only the reason.
+PlanResult failedBeforeSearch(PlanStatus status, std::string reason) {
+  PlanResult r;
+  r.status = status;
+  r.reason = std::move(reason);
+  return r;
+}
+
 }  // namespace
+
+const char* toString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::success: return "success";
+    case PlanStatus::infeasible: return "infeasible";
+    case PlanStatus::precondition: return "precondition";
+    case PlanStatus::unavailable: return "unavailable";
+  }
+  return "unknown";
+}
 
 Planner::Planner(const twin::Scene& scene, PlannerOptions options)
     : options_(std::move(options)), chain_(makeChain(scene)) {
   options_.gripper.max_opening = scene.robot.gripper.max_width;
   model_ = std::make_unique<RobotModel>(*scene.robot.description, scene.robot.arm_base_link, scene.robot.arm_tip_link,
                                         scene.robot.tool_offset);
-  if (detectPandaClass(*model_, 1e-9, &panda_ik_missing_)) {
+  if (const PandaClassCheck panda = detectPandaClass(*model_); panda.ok()) {
     panda_ik_ = std::make_unique<PandaIk>(*model_);
   } else {
-    panda_ik_missing_ = "pregrasp_rotate needs a Panda-class arm for its analytic IK: " + panda_ik_missing_;
+    panda_ik_missing_ = "pregrasp_rotate needs a Panda-class arm for its analytic IK: " + panda.why_not;
   }
 }
 
@@ -75,10 +96,10 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
   const bool needs_human = request.task == "make_accessible" || hold || hide;
   // show and give end with the object held up; every task starts with the gripper empty.
   if (const std::optional<std::string> held = belief.heldObject()) {
-    PlanResult r;
-    r.reason = request.task + ": the gripper holds '" + *held +
-               "' (an earlier show or give step left it held up); every task plans from an empty gripper";
-    return r;
+    return failedBeforeSearch(PlanStatus::precondition,
+                              request.task + ": the gripper holds '" + *held +
+                                  "' (an earlier show or give step left it held up); every task plans from an empty "
+                                  "gripper");
   }
   if (needs_human && !human_spec) throw std::invalid_argument("Planner: unknown human '" + request.human + "'");
 
@@ -121,7 +142,13 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
     detail::PregraspContext ctx{request, *object,         knowledge(*object), motion,
                                 *model_, panda_ik_.get(), panda_ik_missing_,  options_.gripper};
     PlanResult result = detail::planPregraspRotate(ctx);
-    if (result.ok()) detail::annotatePlan(*result.plan, *object, knowledge(*object), nullptr);
+    if (result.ok()) {
+      detail::annotatePlan(*result.plan, *object, knowledge(*object), nullptr);
+    } else if (!panda_ik_) {
+      result.status = PlanStatus::unavailable;  // it stopped first for want of the analytic IK
+    } else if (!belief.restingOn(object->name)) {
+      result.status = PlanStatus::precondition;  // then for an object not standing on a support
+    }
     return result;
   }
   twin::HumanSpec human = *human_spec;
@@ -133,9 +160,8 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
       try {
         scorer_ = std::make_unique<VisibilityScorer>();
       } catch (const std::runtime_error& e) {
-        PlanResult r;
-        r.reason = request.task + ": cannot render the human's view: " + e.what();
-        return r;
+        return failedBeforeSearch(PlanStatus::unavailable,
+                                  request.task + ": cannot render the human's view: " + e.what());
       }
     }
     PlanResult result;

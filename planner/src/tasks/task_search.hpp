@@ -13,14 +13,19 @@ template <class C>
   return mode == SearchMode::flat ? flatSearch(task, options) : hierarchySearch(task, options);
 }
 
-/// The report's stages, time, expensive checks and failure sentence (when
-/// nothing was found) into `result`; the caller builds result.plan on success.
+/// The report's stages, time, expensive checks and, when nothing was found,
+/// the infeasible status with the failure sentence (each cause once, by
+/// level: joinFailure()) into `result`; the caller builds result.plan and
+/// sets success when something was found.
 template <class C>
 void copyReport(const SearchResult<C>& found, PlanResult& result) {
   result.stages = found.report.stages;
   result.total_ms = found.report.ms;
   result.expensive_checks = found.report.expensive_checks;
-  if (!found.found()) result.reason = found.report.failure;
+  if (!found.found()) {
+    result.status = PlanStatus::infeasible;
+    result.reason = found.report.failure;
+  }
 }
 
 }  // namespace tandem::planner::detail

@@ -62,13 +62,25 @@ struct Plan {
   std::vector<std::string> relaxed;
 };
 
-enum class PlanStatus { success, infeasible };
+/// How a plan request ended. Only `infeasible` means a search ran and found
+/// nothing; the other failures say the search could not start.
+enum class PlanStatus {
+  success,     ///< a plan was found
+  infeasible,  ///< the search found nothing: the stages' rejections say why
+  precondition,  ///< the world does not allow the task now (the gripper holds something, the object is not on a support, ...)
+  unavailable,  ///< a resource the task needs failed or is missing (the renderer's EGL context, the analytic IK)
+};
+
+/// "success", "infeasible", "precondition" or "unavailable" (the report's words).
+[[nodiscard]] const char* toString(PlanStatus status);
 
 struct PlanResult {
   PlanStatus status{PlanStatus::infeasible};
   std::optional<Plan> plan;
   std::vector<StageReport> stages;
-  std::string reason;  ///< for failures: which stage emptied, and its main rejections
+  /// For failures, in words: which stage emptied and its main rejections
+  /// (infeasible), or what the world or the planner lacked (the others).
+  std::string reason;
   double total_ms{0.0};
   /// Calls of the search's expensive stages (IK, collision at the placement,
   /// render, paths): what the hierarchy saves over the flat baseline. 0 for
