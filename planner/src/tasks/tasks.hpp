@@ -6,6 +6,8 @@
 
 #include <tandem/planner/human/mightability_map.hpp>
 #include <tandem/planner/human/visibility_score.hpp>
+#include <tandem/planner/kinematics/panda_ik.hpp>
+#include <tandem/planner/kinematics/robot_model.hpp>
 
 #include <map>
 #include <memory>

@@ -1,18 +1,20 @@
 #pragma once
 // The task planner: chooses grasp, placement and configurations together
 // from the human's perspective (Pandey et al. 2012, §III-J), stage by stage.
+// What the Planner holds by pointer is only declared here; its by-value
+// members (the options, the chain, the object knowledge) need their headers.
 #include <tandem/planner/collision/never_colliding.hpp>
 #include <tandem/planner/kinematics/kinematic_chain.hpp>
 #include <tandem/planner/kinematics/numeric_ik.hpp>
-#include <tandem/planner/kinematics/panda_ik.hpp>
-#include <tandem/planner/kinematics/robot_model.hpp>
 #include <tandem/planner/motion/joint_path.hpp>
 #include <tandem/planner/object/gripper_grasps.hpp>
 #include <tandem/planner/object/object_knowledge.hpp>
+#include <tandem/planner/object/stable_placements.hpp>
 #include <tandem/planner/tasks/plan.hpp>
 #include <tandem/planner/tasks/task_params.hpp>
 #include <tandem/twin/world.hpp>
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
@@ -20,6 +22,8 @@
 
 namespace tandem::planner {
 
+class RobotModel;
+class PandaIk;
 class VisibilityScorer;
 
 namespace detail {
