@@ -228,10 +228,9 @@ int pregraspCommand(const std::vector<std::string>& raw) {
   }
   const planner::RobotModel model(*scene.robot.description, scene.robot.arm_base_link, scene.robot.arm_tip_link,
                                   scene.robot.tool_offset);
-  std::string why;
-  if (!planner::detectPandaClass(model, 1e-9, &why)) {
+  if (const planner::PandaClassCheck panda = planner::detectPandaClass(model); !panda.ok()) {
     throw twin::InputError(scenario.source_path, 0, "robot.arm",
-                           "pre-grasp posture optimization needs a Panda-class arm (analytic IK): " + why);
+                           "pre-grasp posture optimization needs a Panda-class arm (analytic IK): " + panda.why_not);
   }
   const planner::PandaIk ik(model);
   PregraspOptions options;

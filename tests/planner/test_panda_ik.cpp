@@ -76,31 +76,34 @@ TEST(PandaForwardKinematics, MatchesFrankaDhTableAtSampledConfigurations) {
 }
 
 TEST(PandaClassDetection, AcceptsThePandaAndRejectsOtherChains) {
-  std::string why;
   const RobotModel model(panda(), "panda_link0", "panda_link8");
-  const auto g = detectPandaClass(model, 1e-9, &why);
-  ASSERT_TRUE(g.has_value()) << why;
-  EXPECT_NEAR(g->d3, 0.316, 1e-12);
-  EXPECT_NEAR(g->a3, 0.0825, 1e-12);
-  EXPECT_NEAR(g->a4, -0.0825, 1e-12);
-  EXPECT_NEAR(g->d5, 0.384, 1e-12);
-  EXPECT_NEAR(g->a6, 0.088, 1e-12);
-  EXPECT_NEAR(g->X_base_joint1.translation().z(), 0.333, 1e-12);
-  EXPECT_NEAR(g->X_7_tool.translation().z(), 0.107, 1e-12);
+  const PandaClassCheck check = detectPandaClass(model, 1e-9);
+  ASSERT_TRUE(check.ok()) << check.why_not;
+  EXPECT_TRUE(check.why_not.empty());
+  const PandaGeometry& g = *check.geometry;
+  EXPECT_NEAR(g.d3, 0.316, 1e-12);
+  EXPECT_NEAR(g.a3, 0.0825, 1e-12);
+  EXPECT_NEAR(g.a4, -0.0825, 1e-12);
+  EXPECT_NEAR(g.d5, 0.384, 1e-12);
+  EXPECT_NEAR(g.a6, 0.088, 1e-12);
+  EXPECT_NEAR(g.X_base_joint1.translation().z(), 0.333, 1e-12);
+  EXPECT_NEAR(g.X_7_tool.translation().z(), 0.107, 1e-12);
   // With the hand TCP as tool the chain is still Panda-class.
-  EXPECT_TRUE(detectPandaClass(RobotModel(panda(), "panda_link0", "panda_hand_tcp")).has_value());
+  EXPECT_TRUE(detectPandaClass(RobotModel(panda(), "panda_link0", "panda_hand_tcp")).ok());
   // Six joints are not.
   const RobotModel six(panda(), "panda_link0", "panda_link6");
-  EXPECT_FALSE(detectPandaClass(six, 1e-9, &why).has_value());
-  EXPECT_NE(why.find("7"), std::string::npos) << why;
+  const PandaClassCheck short_chain = detectPandaClass(six);
+  EXPECT_FALSE(short_chain.geometry.has_value());
+  EXPECT_EQ(short_chain.why_not, "the chain has 6 joints (6 moving), a Panda-class chain has 7");
   EXPECT_THROW(PandaIk{six}, std::invalid_argument);
   // A bent joint-4 offset breaks the structure.
   auto bent = panda();
   for (auto& j : bent.joints) {
     if (j.name == "panda_joint6") j.origin.translation().x() = 0.01;
   }
-  EXPECT_FALSE(detectPandaClass(RobotModel(bent, "panda_link0", "panda_link8"), 1e-9, &why).has_value());
-  EXPECT_NE(why.find("panda_joint6"), std::string::npos) << why;
+  const PandaClassCheck bent_check = detectPandaClass(RobotModel(bent, "panda_link0", "panda_link8"));
+  EXPECT_FALSE(bent_check.ok());
+  EXPECT_NE(bent_check.why_not.find("panda_joint6"), std::string::npos) << bent_check.why_not;
 }
 
 TEST(PandaAnalyticIk, EverySolutionReachesTheTargetWithinLimits) {

@@ -106,15 +106,15 @@ ArmIkSolver::ArmIkSolver(const RobotModel& model, IkSolverChoice choice, IkOptio
     : model_(model), choice_(choice), numeric_(numeric), sweep_(sweep), nearest_(nearest) {
   checkStep(sweep, "ArmIkSolver");
   if (choice == IkSolverChoice::numeric) return;
-  std::string why;
-  if (detectPandaClass(model, 1e-9, &why)) {
+  const PandaClassCheck panda = detectPandaClass(model);
+  if (panda.ok()) {
     PandaIkOptions o;
     o.position_tolerance = std::max(numeric.position_tolerance, 1e-9);
     o.orientation_tolerance = std::max(numeric.orientation_tolerance, 1e-9);
     analytic_ = std::make_unique<PandaIk>(model, o);
   } else if (choice == IkSolverChoice::analytic) {
     throw std::invalid_argument("the analytic solver needs a Panda-class chain, and '" + model.chain().baseLink() +
-                                "' -> '" + model.chain().tipLink() + "' is not: " + why);
+                                "' -> '" + model.chain().tipLink() + "' is not: " + panda.why_not);
   }
 }
 

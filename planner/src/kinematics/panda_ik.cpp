@@ -45,11 +45,8 @@ bool wrapInto(double& q, double lo, double hi, double tol) {
 
 }  // namespace
 
-std::optional<PandaGeometry> detectPandaClass(const RobotModel& model, double tolerance, std::string* why) {
-  const auto fail = [&](const std::string& reason) -> std::optional<PandaGeometry> {
-    if (why) *why = reason;
-    return std::nullopt;
-  };
+PandaClassCheck detectPandaClass(const RobotModel& model, double tolerance) {
+  const auto fail = [](std::string reason) { return PandaClassCheck{std::nullopt, std::move(reason)}; };
   if (model.dof() != 7 || model.segments() != 7) {
     return fail("the chain has " + std::to_string(model.dof()) + " joints (" + std::to_string(model.segments()) +
                 " moving), a Panda-class chain has 7");
@@ -93,8 +90,7 @@ std::optional<PandaGeometry> detectPandaClass(const RobotModel& model, double to
   if (std::hypot(g.a4, g.d5) < kDegenerate || std::hypot(g.a3, g.d3) < kDegenerate) {
     return fail("the upper arm or forearm has zero length");
   }
-  if (why) why->clear();
-  return g;
+  return PandaClassCheck{g, ""};
 }
 
 PandaIk::PandaIk(const RobotModel& model, PandaIkOptions options) : model_(model), options_(options) {
@@ -102,13 +98,12 @@ PandaIk::PandaIk(const RobotModel& model, PandaIkOptions options) : model_(model
       !(options.limit_tolerance >= 0.0)) {
     throw std::invalid_argument("PandaIk: the tolerances in PandaIkOptions must be >= 0");
   }
-  std::string why;
-  auto g = detectPandaClass(model, 1e-9, &why);
-  if (!g) {
+  PandaClassCheck panda = detectPandaClass(model);
+  if (!panda.ok()) {
     throw std::invalid_argument("PandaIk: the chain '" + model.chain().baseLink() + "' -> '" + model.chain().tipLink() +
-                                "' is not Panda-class: " + why);
+                                "' is not Panda-class: " + panda.why_not);
   }
-  geometry_ = *g;
+  geometry_ = *panda.geometry;
   R_3_4pre_ = model.segmentOrigin(3).linear();
   t_3_4_ = model.segmentOrigin(3).translation();
   t_4_5_ = model.segmentOrigin(4).translation();

@@ -45,11 +45,17 @@ struct PandaGeometry {
   twin::Pose X_7_tool{twin::Pose::Identity()};       ///< the tool in the link-7 frame
 };
 
+/// Whether a chain is Panda-class: its geometry, or why not.
+struct PandaClassCheck {
+  std::optional<PandaGeometry> geometry;  ///< set when the chain is Panda-class
+  std::string why_not;                    ///< the first mismatch found; empty when geometry is set
+
+  [[nodiscard]] bool ok() const { return geometry.has_value(); }
+};
+
 /// The geometry when `model` is Panda-class within `tolerance` (m and rad on
-/// each fixed joint transform, unitless on axes), else std::nullopt with the
-/// reason in *why (when given).
-[[nodiscard]] std::optional<PandaGeometry> detectPandaClass(const RobotModel& model, double tolerance = 1e-9,
-                                                            std::string* why = nullptr);
+/// each fixed joint transform, unitless on axes), else the first mismatch.
+[[nodiscard]] PandaClassCheck detectPandaClass(const RobotModel& model, double tolerance = 1e-9);
 
 /// Up to 8 solutions for one q7.
 struct PandaSolutions {
