@@ -151,12 +151,16 @@ TEST_F(KnowledgeCacheTest, MissThenHitReturnsIdenticalKnowledge) {
 TEST_F(KnowledgeCacheTest, SerialisedKnowledgeRoundTripsAndChecksTheKey) {
   const ObjectKnowledge k = computeObjectKnowledge(object_, params_);
   const std::string bytes = tandem::planner::serializeKnowledge(42, k);
-  ObjectKnowledge back;
-  std::string why;
-  ASSERT_TRUE(tandem::planner::parseKnowledgeFile(bytes, 42, back, why)) << why;
-  expectIdentical(back, k);
-  EXPECT_FALSE(tandem::planner::parseKnowledgeFile(bytes, 43, back, why));
-  EXPECT_NE(why.find("key"), std::string::npos) << why;
+  const tandem::planner::KnowledgeFileRead back = tandem::planner::parseKnowledgeFile(bytes, 42);
+  ASSERT_TRUE(back.ok()) << back.why_not;
+  EXPECT_TRUE(back.why_not.empty());
+  expectIdentical(*back.knowledge, k);
+  const tandem::planner::KnowledgeFileRead other = tandem::planner::parseKnowledgeFile(bytes, 43);
+  EXPECT_FALSE(other.knowledge.has_value());
+  EXPECT_EQ(other.why_not, "holds another key");
+  const tandem::planner::KnowledgeFileRead cut = tandem::planner::parseKnowledgeFile(bytes.substr(0, 10), 42);
+  EXPECT_FALSE(cut.ok());
+  EXPECT_EQ(cut.why_not, "truncated (10 bytes)");
 }
 
 TEST_F(KnowledgeCacheTest, KeyChangesWithEveryInput) {

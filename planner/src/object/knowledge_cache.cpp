@@ -168,26 +168,26 @@ std::string writeAtomically(const std::string& path, const std::string& bytes) {
   return {};
 }
 
-enum class ReadResult { absent, valid, invalid };
+/// What a cache path held.
+struct FileRead {
+  enum class Kind { absent, valid, invalid } kind{Kind::absent};
+  ObjectKnowledge knowledge;  ///< for valid
+  std::string why;            ///< for invalid: the path and what is wrong with the file
+};
 
-ReadResult readFile(const std::string& path, std::uint64_t key, ObjectKnowledge& out, std::string& why) {
+FileRead readFile(const std::string& path, std::uint64_t key) {
+  const auto invalid = [&](const std::string& what) {
+    return FileRead{FileRead::Kind::invalid, {}, path + ": " + what};
+  };
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return ReadResult::absent;
+  if (!std::filesystem::exists(path, ec)) return {};
   std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    why = path + ": cannot open for reading";
-    return ReadResult::invalid;
-  }
+  if (!in) return invalid("cannot open for reading");
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) {
-    why = path + ": read failed";
-    return ReadResult::invalid;
-  }
-  if (!parseKnowledgeFile(bytes, key, out, why)) {
-    why = path + ": " + why;
-    return ReadResult::invalid;
-  }
-  return ReadResult::valid;
+  if (in.bad()) return invalid("read failed");
+  KnowledgeFileRead parsed = parseKnowledgeFile(bytes, key);
+  if (!parsed.ok()) return invalid(parsed.why_not);
+  return FileRead{FileRead::Kind::valid, std::move(*parsed.knowledge), ""};
 }
 
 }  // namespace
@@ -240,15 +240,12 @@ std::string serializeKnowledge(std::uint64_t key, const ObjectKnowledge& k) {
   return out;
 }
 
-bool parseKnowledgeFile(const std::string& bytes, std::uint64_t key, ObjectKnowledge& out, std::string& why) {
+KnowledgeFileRead parseKnowledgeFile(const std::string& bytes, std::uint64_t key) {
+  const auto fail = [](std::string why) { return KnowledgeFileRead{std::nullopt, std::move(why)}; };
   if (bytes.size() < kHeaderSize + kChecksumSize) {
-    why = "truncated (" + std::to_string(bytes.size()) + " bytes)";
-    return false;
+    return fail("truncated (" + std::to_string(bytes.size()) + " bytes)");
   }
-  if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
-    why = "not a tandem knowledge file (bad magic)";
-    return false;
-  }
+  if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) { return fail("not a tandem knowledge file (bad magic)"); }
   Reader header{bytes.data() + sizeof kMagic, bytes.data() + kHeaderSize};
   std::uint32_t version = 0;
   std::uint64_t file_key = 0, payload_size = 0;
@@ -256,31 +253,22 @@ bool parseKnowledgeFile(const std::string& bytes, std::uint64_t key, ObjectKnowl
   header(file_key);
   header(payload_size);
   if (version != kKnowledgeCacheFormatVersion) {
-    why = "format version " + std::to_string(version) + ", expected " + std::to_string(kKnowledgeCacheFormatVersion);
-    return false;
+    return fail("format version " + std::to_string(version) + ", expected " +
+                std::to_string(kKnowledgeCacheFormatVersion));
   }
-  if (file_key != key) {
-    why = "holds another key";
-    return false;
-  }
+  if (file_key != key) { return fail("holds another key"); }
   if (payload_size != bytes.size() - kHeaderSize - kChecksumSize) {
-    why = "length mismatch (truncated or padded)";
-    return false;
+    return fail("length mismatch (truncated or padded)");
   }
   const std::size_t body = bytes.size() - kChecksumSize;
   std::uint64_t checksum = 0;
   std::memcpy(&checksum, bytes.data() + body, sizeof checksum);
-  if (checksum != fnv1a(bytes.data(), body)) {
-    why = "checksum mismatch";
-    return false;
-  }
+  if (checksum != fnv1a(bytes.data(), body)) { return fail("checksum mismatch"); }
   Reader r{bytes.data() + kHeaderSize, bytes.data() + body};
+  ObjectKnowledge out;
   r(out);
-  if (!r.ok || r.p != r.end) {
-    why = "payload does not match the format";
-    return false;
-  }
-  return true;
+  if (!r.ok || r.p != r.end) { return fail("payload does not match the format"); }
+  return KnowledgeFileRead{std::move(out), ""};
 }
 
 KnowledgeCache::KnowledgeCache(KnowledgeCacheOptions options) : options_(std::move(options)) {}
@@ -321,15 +309,15 @@ ObjectKnowledge KnowledgeCache::getOrCompute(const twin::ObjectSpec& object, con
   o.key = knowledgeKey(*object.mesh, object.com, params);
   o.path = pathFor(o.key);
   auto t0 = std::chrono::steady_clock::now();
-  ObjectKnowledge k;
-  const ReadResult read = readFile(o.path, o.key, k, o.detail);
+  FileRead read = readFile(o.path, o.key);
   o.read_ms = msSince(t0);
-  if (read == ReadResult::valid) {
+  if (read.kind == FileRead::Kind::valid) {
     o.status = CacheStatus::hit;
-    return k;
+    return std::move(read.knowledge);
   }
-  o.status = read == ReadResult::absent ? CacheStatus::miss : CacheStatus::recomputed_corrupt;
-  k = compute();
+  o.status = read.kind == FileRead::Kind::absent ? CacheStatus::miss : CacheStatus::recomputed_corrupt;
+  o.detail = read.why;
+  ObjectKnowledge k = compute();
 
   t0 = std::chrono::steady_clock::now();
   std::error_code ec;

@@ -9,6 +9,7 @@
 #include <tandem/planner/object/object_knowledge.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace tandem::planner {
@@ -56,13 +57,20 @@ struct CacheOutcome {
 [[nodiscard]] std::uint64_t knowledgeKey(const twin::TriangleMesh& mesh, const Eigen::Vector3d& com,
                                          const KnowledgeParams& params);
 
+/// What parseKnowledgeFile read: the knowledge, or why the bytes are not a
+/// valid file.
+struct KnowledgeFileRead {
+  std::optional<ObjectKnowledge> knowledge;  ///< set for a complete, intact file of this version and key
+  std::string why_not;                       ///< the first problem found ("checksum mismatch"); empty when read
+
+  [[nodiscard]] bool ok() const { return knowledge.has_value(); }
+};
+
 /// The on-disk bytes of `k` under `key` (magic, version, key, payload length,
-/// payload, checksum), and back. parseKnowledgeFile returns false, with a
-/// reason in `why`, for anything but a complete, intact file of this version
-/// and this key; `out` is then unspecified.
+/// payload, checksum), and back. parseKnowledgeFile reads the knowledge only
+/// from a complete, intact file of this version and this key.
 [[nodiscard]] std::string serializeKnowledge(std::uint64_t key, const ObjectKnowledge& k);
-[[nodiscard]] bool parseKnowledgeFile(const std::string& bytes, std::uint64_t key, ObjectKnowledge& out,
-                                      std::string& why);
+[[nodiscard]] KnowledgeFileRead parseKnowledgeFile(const std::string& bytes, std::uint64_t key);
 
 /// Holds no state but its options: safe to use from several threads and
 /// processes at once (writes go to a unique temporary file, then rename).
