@@ -43,8 +43,9 @@ void accumulate(StageReport& into, const StageReport& from) {
   for (const auto& [why, n] : from.rejections) into.reject(why, n);
 }
 
-std::string explainEmptiedLevel(const std::vector<StageReport>& level_stages, const std::vector<StageWording>& wording,
-                                const std::string& level) {
+LevelFailure explainEmptiedLevel(const std::vector<StageReport>& level_stages, const std::vector<StageWording>& wording,
+                                 const std::string& level) {
+  LevelFailure failure{level, "", false};
   std::size_t emptied = level_stages.size();
   for (std::size_t s = level_stages.size(); s-- > 0;) {
     if (level_stages[s].in > 0 && level_stages[s].out == 0) {
@@ -52,12 +53,13 @@ std::string explainEmptiedLevel(const std::vector<StageReport>& level_stages, co
       break;
     }
   }
-  if (emptied == level_stages.size()) return "";
+  if (emptied == level_stages.size()) return failure;
   const StageReport& stage = level_stages[emptied];
   std::string subject = wording[emptied].subject;
   for (std::size_t at = subject.find("{level}"); at != std::string::npos; at = subject.find("{level}", at)) {
     subject.replace(at, 7, level);
     at += level.size();
+    failure.names_level = true;
   }
   // Most frequent first; equal counts in the reasons' alphabetical order.
   std::vector<std::pair<std::size_t, std::string>> top;
@@ -71,18 +73,50 @@ std::string explainEmptiedLevel(const std::vector<StageReport>& level_stages, co
   std::size_t others = 0;
   for (std::size_t k = 2; k < top.size(); ++k) others += top[k].first;
   if (others > 0) out << " or for other reasons (" << others << " of " << stage.in << ")";
-  return out.str();
+  failure.clause = out.str();
+  return failure;
 }
 
-std::string joinFailure(const std::vector<std::string>& level_sentences, const std::vector<std::string>& relaxed) {
-  std::ostringstream out;
-  bool first = true;
-  for (const std::string& s : level_sentences) {
-    if (s.empty()) continue;
-    out << (first ? "" : "; ") << s;
-    first = false;
+namespace {
+
+/// "arm", "arm and torso", "arm, torso and whole_body".
+std::string listLevels(const std::vector<std::string>& levels) {
+  std::string out;
+  for (std::size_t k = 0; k < levels.size(); ++k) {
+    if (k > 0) out += k + 1 == levels.size() ? " and " : ", ";
+    out += levels[k];
   }
-  if (first) out << "no stage received a candidate";
+  return out;
+}
+
+}  // namespace
+
+std::string joinFailure(const std::vector<LevelFailure>& levels, const std::vector<std::string>& relaxed) {
+  // Each distinct clause once, in the order of its first level, with every level that failed that way.
+  struct Cause {
+    const LevelFailure* first;
+    std::vector<std::string> levels;
+  };
+  std::vector<Cause> causes;
+  for (const LevelFailure& f : levels) {
+    if (f.clause.empty()) continue;
+    const auto same = std::find_if(causes.begin(), causes.end(), [&](const Cause& c) {
+      return c.first->clause == f.clause && c.first->names_level == f.names_level;
+    });
+    if (same == causes.end()) {
+      causes.push_back({&f, {f.level}});
+    } else {
+      same->levels.push_back(f.level);
+    }
+  }
+  const bool several_levels = levels.size() > 1;
+  std::ostringstream out;
+  for (std::size_t k = 0; k < causes.size(); ++k) {
+    if (k > 0) out << "; ";
+    if (several_levels && !causes[k].first->names_level) out << "at " << listLevels(causes[k].levels) << " effort: ";
+    out << causes[k].first->clause;
+  }
+  if (causes.empty()) out << "no stage received a candidate";
   if (!relaxed.empty()) {
     out << " (relaxed: ";
     for (std::size_t k = 0; k < relaxed.size(); ++k) out << (k ? ", " : "") << relaxed[k];

@@ -67,10 +67,10 @@ class SearchEngine {
     const auto t0 = Clock::now();
     SearchResult<C> result;
     const std::vector<StageWording> words = wording(task_);
-    std::vector<std::string> sentences;
+    std::vector<LevelFailure> failures;  // the last round's, one per level searched
     for (std::size_t round = 0; round <= task_.relax_order.size(); ++round) {
       if (round > 0) relax(task_.relax_order[round - 1]);
-      sentences.clear();
+      failures.clear();
       std::optional<std::size_t> answer_level;
       std::vector<C> answer_feasible;
       for (std::size_t level = 0; level < task_.levels.size(); ++level) {
@@ -80,7 +80,7 @@ class SearchEngine {
         report_.levels_tried.push_back(task_.levels[level]);
         for (std::size_t s = 0; s < size(); ++s) accumulate(report_.stages[s], level_stages_[s]);
         if (feasible.empty()) {
-          sentences.push_back(explainEmptiedLevel(level_stages_, words, task_.levels[level]));
+          failures.push_back(explainEmptiedLevel(level_stages_, words, task_.levels[level]));
         } else if (!answer_level) {
           answer_level = level;
           answer_feasible = std::move(feasible);
@@ -94,7 +94,7 @@ class SearchEngine {
         break;
       }
     }
-    if (!result.answer) report_.failure = joinFailure(sentences, report_.relaxed);
+    if (!result.answer) report_.failure = joinFailure(failures, report_.relaxed);
     report_.ms = msSince(t0);
     result.report = std::move(report_);
     return result;

@@ -36,19 +36,31 @@ struct StageWording {
   std::string when_empty;  ///< a generator's reason when it yields nothing for a parent
 };
 
-/// The sentence for one level at which the search found nothing, from the
-/// stage that emptied (the last stage that received a candidate at that level,
-/// which then let none through): "every <subject> <top reason> (n of m)", with
-/// the second reason appended as "or <reason> (k of m)" when there is one.
-/// `level_stages` are the counts at that level only. Returns "" when no stage
-/// received a candidate.
-[[nodiscard]] std::string explainEmptiedLevel(const std::vector<StageReport>& level_stages,
-                                              const std::vector<StageWording>& wording, const std::string& level);
+/// Why the search found nothing at one level.
+struct LevelFailure {
+  std::string level;  ///< the level's label
+  /// "every <subject> <top reason> (n of m)", from the stage that emptied;
+  /// empty when no stage received a candidate at that level.
+  std::string clause;
+  bool names_level{false};  ///< the emptied stage's subject names the level ("{level}")
+};
 
-/// The one-line failure: the level sentences joined by "; ", then
-/// " (relaxed: a, b)" when constraints were relaxed.
-[[nodiscard]] std::string joinFailure(const std::vector<std::string>& level_sentences,
-                                      const std::vector<std::string>& relaxed);
+/// The failure at one level, from the stage that emptied (the last stage
+/// that received a candidate at that level, which then let none through):
+/// "every <subject> <top reason> (n of m)", the second reason appended as
+/// "or <reason> (k of m)" when there is one, the rest as "or for other
+/// reasons (j of m)". `level_stages` are the counts at that level only.
+[[nodiscard]] LevelFailure explainEmptiedLevel(const std::vector<StageReport>& level_stages,
+                                               const std::vector<StageWording>& wording, const std::string& level);
+
+/// The one-line failure from every level of the last round, least first,
+/// each distinct cause named once, joined by "; ". When more than one level
+/// was searched, a clause that does not name its level is led by the levels
+/// that failed that way ("at arm and torso effort: every grasp ..."); a clause
+/// that names its level stands alone. " (relaxed: a, b)" follows when
+/// constraints were relaxed; "no stage received a candidate" when no level
+/// has a clause.
+[[nodiscard]] std::string joinFailure(const std::vector<LevelFailure>& levels, const std::vector<std::string>& relaxed);
 
 /// Adds `from`'s counts, time and rejections into `into` (same stage).
 void accumulate(StageReport& into, const StageReport& from);
