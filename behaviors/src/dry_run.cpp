@@ -25,7 +25,7 @@ DryRunReport dryRun(const twin::World& belief, const planner::Plan& plan, const 
   const PlanExecution executed = executePlan(clone, plan);
   if (!executed.ok()) {
     const bool collision =
-        executed.status.code == hw::ErrorCode::aborted && executed.status.message.rfind("collision", 0) == 0;
+        executed.status.code == hw::ErrorCode::aborted && executed.status.cause == hw::AbortCause::collision;
     r.violation = std::string(collision ? "collision: " : "execution: ") + executed.reason();
     return finish();
   }

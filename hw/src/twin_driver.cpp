@@ -123,9 +123,9 @@ Status TwinDriver::execute(const twin::JointTrajectory& t, const FeedbackFn& fee
     }
     const auto contacts = world_->robotContacts(-options_.collision_abort_depth);
     if (!contacts.empty()) {
-      return Status::failure(ErrorCode::aborted, "collision between " + contacts.front().body_a + " and " +
-                                                     contacts.front().body_b + " at t = " + std::to_string(time) +
-                                                     " s");
+      return Status::aborted(AbortCause::collision, "collision between " + contacts.front().body_a + " and " +
+                                                        contacts.front().body_b + " at t = " + std::to_string(time) +
+                                                        " s");
     }
     if (feedback) feedback({time, world_->jointPositions()});
   }

@@ -17,13 +17,28 @@ enum class ErrorCode { ok, rejected, timeout, disconnected, aborted };
 
 [[nodiscard]] const char* toString(ErrorCode code);
 
+/// What stopped a motion that ended `aborted`, for a caller that acts on the
+/// cause without reading the message.
+enum class AbortCause {
+  unspecified,  ///< the driver did not say (every code but aborted; a driver that cannot tell)
+  collision,    ///< the robot touched something it must not (TwinDriver's contact check)
+};
+
 struct Status {
   ErrorCode code{ErrorCode::ok};
   std::string message;  ///< why, for anything but ok
+  /// With code aborted: what stopped the motion. The gRPC protocol does not
+  /// carry it (tandem.hw.v1 ExecuteResult has a code and a message), so a
+  /// GrpcDriver reports unspecified.
+  AbortCause cause{AbortCause::unspecified};
 
   [[nodiscard]] bool ok() const { return code == ErrorCode::ok; }
   static Status success() { return {}; }
-  static Status failure(ErrorCode c, std::string why) { return {c, std::move(why)}; }
+  static Status failure(ErrorCode c, std::string why) { return {c, std::move(why), AbortCause::unspecified}; }
+  /// aborted, by `stopped_by`.
+  static Status aborted(AbortCause stopped_by, std::string why) {
+    return {ErrorCode::aborted, std::move(why), stopped_by};
+  }
 };
 
 struct JointInfo {
