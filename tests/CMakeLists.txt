@@ -39,6 +39,7 @@ tandem_add_test_suite(tandem_planner_tests
   planner/test_cartesian.cpp
   planner/test_collision.cpp
   planner/test_constraint_hierarchy.cpp
+  planner/test_plan_failures.cpp
   planner/test_dynamics.cpp
   planner/test_gripper_grasps.cpp
   planner/test_handle_grasps.cpp

@@ -291,9 +291,8 @@ TEST(ConstraintHierarchy, FailureAfterRelaxingEverythingSaysWhatWasRelaxed) {
   const auto r = tp::hierarchySearch(task);
   ASSERT_FALSE(r.found());
   EXPECT_EQ(r.report.relaxed, (std::vector<std::string>{"visibility", "upright"}));
-  EXPECT_EQ(
-      r.report.failure,
-      "every placement has no path (8 of 8); every placement has no path (8 of 8) (relaxed: visibility, upright)");
+  EXPECT_EQ(r.report.failure,
+            "at arm and torso effort: every placement has no path (8 of 8) (relaxed: visibility, upright)");
 }
 
 // A seeded random instance: level-dependent place counts, parent-dependent
