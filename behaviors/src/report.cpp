@@ -73,15 +73,13 @@ json step(const StepReport& s, const std::map<std::string, ObjectAxes>& axes) {
   j["pivot"] = s.pivot ? json_io::pivotJson(*s.pivot) : json(nullptr);
   if (s.pregrasp_inserted) {
     const PregraspInsertionReport& p = *s.pregrasp_inserted;
-    StepReport inner;
-    inner.plan = p.plan;
     json stages = json::array();
     for (const auto& st : p.stages) stages.push_back(stage(st));
     j["pregrasp_inserted"] = {{"why", p.why},
                               {"direct_payload_margin_kg", optionalNumber(p.direct_payload_margin_kg)},
                               {"succeeded", p.succeeded},
                               {"reason", p.reason},
-                              {"plan", json_io::planJson(inner)},
+                              {"plan", json_io::planJson(p.plan_status, p.plan)},
                               {"stages", stages},
                               {"pivot", p.outcome ? json_io::pivotJson(*p.outcome) : json(nullptr)}};
   } else {
@@ -178,12 +176,18 @@ std::string reportHtml(const RunReport& r) {
 
 namespace json_io {
 
-json planJson(const StepReport& s) {
-  if (!s.plan) return nullptr;
-  const planner::Plan& p = *s.plan;
+json planJson(const StepReport& s) { return planJson(s.plan_status, s.plan); }
+
+json planJson(const std::optional<planner::PlanStatus>& status, const std::optional<planner::Plan>& plan) {
+  if (!status && !plan) return nullptr;
+  // A plan without a recorded status can only have come from a success.
+  const json status_word = planner::toString(status.value_or(planner::PlanStatus::success));
+  if (!plan) return {{"status", status_word}};
+  const planner::Plan& p = *plan;
   json actions = json::array();
   for (const auto& a : p.actions) actions.push_back(a.name);
-  return {{"support", p.support},
+  return {{"status", status_word},
+          {"support", p.support},
           {"place_pose", pose(p.X_W_place)},
           {"grasp",
            {{"id", p.grasp_index ? json(*p.grasp_index) : json(nullptr)},

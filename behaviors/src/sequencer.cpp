@@ -84,14 +84,14 @@ Sequencer::Sequencer(const twin::Scenario& scenario, hw::Driver& driver, Sequenc
 Sequencer::Sequencer(const twin::Scenario& scenario, hw::Driver& driver, planner::PlannerOptions options)
     : Sequencer(scenario, driver, withPlanner(std::move(options))) {}
 
-bool Sequencer::observeAndSync(std::string* error) {
+hw::Status Sequencer::observeAndSync() {
   hw::ObserveResult obs = driver_.observe();
   if (!obs.status.ok()) {
-    *error = std::string("observe failed (") + hw::toString(obs.status.code) + "): " + obs.status.message;
-    return false;
+    return hw::Status::failure(
+        obs.status.code, std::string("observe failed (") + hw::toString(obs.status.code) + "): " + obs.status.message);
   }
   belief_->sync(obs.observation);
-  return true;
+  return hw::Status::success();
 }
 
 std::string Sequencer::pregraspNeeded(const twin::StepSpec& spec, const planner::PlanResult& direct,
@@ -107,8 +107,8 @@ std::string Sequencer::pregraspNeeded(const twin::StepSpec& spec, const planner:
   return "";
 }
 
-bool Sequencer::runInsertedRotation(const planner::TaskRequest& transport, const std::string& why,
-                                    const planner::PlanResult& direct, StepReport& r) {
+PregraspInsertionReport Sequencer::runInsertedRotation(const planner::TaskRequest& transport, const std::string& why,
+                                                       const planner::PlanResult& direct) {
   PregraspInsertionReport ins;
   ins.why = why;
   if (direct.ok()) ins.direct_payload_margin_kg = direct.plan->payload_margin_kg;
@@ -119,11 +119,11 @@ bool Sequencer::runInsertedRotation(const planner::TaskRequest& transport, const
   auto finish = [&](bool ok, std::string reason) {
     ins.succeeded = ok;
     ins.reason = std::move(reason);
-    r.pregrasp_inserted = std::move(ins);
-    return ok;
+    return ins;
   };
   const twin::Pose before = belief_->objectPose(req.object);
   const planner::PlanResult planned = planner_.plan(req, *belief_);
+  ins.plan_status = planned.status;
   ins.stages = planned.stages;
   if (!planned.ok()) return finish(false, "no plan: " + planned.reason);
   ins.plan = planned.plan;
@@ -133,10 +133,9 @@ bool Sequencer::runInsertedRotation(const planner::TaskRequest& transport, const
     if (!dry.passed) return finish(false, "twin-first dry run: " + dry.violation);
   }
   const PlanExecution executed = executePlan(driver_, plan);
-  std::string error;
-  const bool observed = observeAndSync(&error);
+  const hw::Status observed = observeAndSync();
   if (!executed.ok()) return finish(false, executed.reason());
-  if (!observed) return finish(false, error);
+  if (!observed.ok()) return finish(false, observed.message);
   ins.outcome = measurePivot(*belief_, plan, before);
   const PlacementCheck check = checkPlacement(*belief_, plan, executed.before_release, options_.tolerances);
   if (!check.ok()) return finish(false, "postcondition " + check.violation);
@@ -146,15 +145,15 @@ bool Sequencer::runInsertedRotation(const planner::TaskRequest& transport, const
 bool Sequencer::attempt(const twin::StepSpec& spec, const planner::TaskRequest& request, StepReport& r,
                         const SequencerCallbacks& callbacks) {
   ++r.attempts;
+  r.plan_status.reset();
   r.plan.reset();
   r.dry_run.reset();
   r.divergence.reset();
   r.settle_motion.reset();
   r.pivot.reset();
   r.execute_ms = 0.0;
-  std::string error;
-  if (!observeAndSync(&error)) {
-    r.reason = error;
+  if (const hw::Status observed = observeAndSync(); !observed.ok()) {
+    r.reason = observed.message;
     return false;
   }
   const auto t_plan = Clock::now();
@@ -162,8 +161,10 @@ bool Sequencer::attempt(const twin::StepSpec& spec, const planner::TaskRequest& 
   // A transport step may first turn its object into a better grasping
   // posture (pre-grasp rotation), then plan again from what is observed.
   if (const std::string why = pregraspNeeded(spec, planned, r); !why.empty()) {
-    if (!runInsertedRotation(request, why, planned, r)) {
+    r.pregrasp_inserted = runInsertedRotation(request, why, planned);
+    if (!r.pregrasp_inserted->succeeded) {
       r.plan_ms = msSince(t_plan);
+      r.plan_status = planned.status;
       r.stages = planned.stages;
       r.reason = "inserted pregrasp_rotate (" + why + ") failed: " + r.pregrasp_inserted->reason;
       r.world_after = objectPoses(*belief_);
@@ -174,6 +175,7 @@ bool Sequencer::attempt(const twin::StepSpec& spec, const planner::TaskRequest& 
   }
   const twin::Pose object_before = belief_->objectPose(request.object);
   r.plan_ms = msSince(t_plan);
+  r.plan_status = planned.status;
   r.stages = planned.stages;
   if (!planned.ok()) {
     r.reason = "no plan: " + planned.reason;
@@ -207,12 +209,12 @@ bool Sequencer::attempt(const twin::StepSpec& spec, const planner::TaskRequest& 
   if (callbacks.on_step_executed) callbacks.on_step_executed(r);
 
   // Never assume the planned pose: the world after the step is what is observed.
-  const bool observed = observeAndSync(&error);
+  const hw::Status observed = observeAndSync();
   r.world_after = objectPoses(*belief_);
   r.settle_motion = (r.world_after.at(plan.object).translation() - plan.X_W_place.translation()).norm();
   if (!executed.ok()) return false;
-  if (!observed) {
-    r.reason = error;
+  if (!observed.ok()) {
+    r.reason = observed.message;
     return false;
   }
   if (plan.task == "pregrasp_rotate") r.pivot = measurePivot(*belief_, plan, object_before);
@@ -274,8 +276,7 @@ RunReport Sequencer::run(const SequencerCallbacks& callbacks, const ResumePoint&
   report.scenario = scenario_.name;
   report.seed = scenario_.seed;
 
-  std::string error;
-  const bool observed = observeAndSync(&error);
+  const hw::Status observed = observeAndSync();
   report.world_initial = objectPoses(*belief_);
   for (const auto& o : scenario_.scene.objects) report.object_axes[o.name] = {o.front, o.top};
   for (const auto& h : scenario_.scene.humans) {
@@ -296,7 +297,7 @@ RunReport Sequencer::run(const SequencerCallbacks& callbacks, const ResumePoint&
   }
 
   report.steps = resume.completed;
-  bool aborted = !observed;
+  bool aborted = !observed.ok();
   for (std::size_t i = resume.first_step; i < scenario_.sequence.size(); ++i) {
     const twin::StepSpec& step = scenario_.sequence[i];
     StepReport r;
@@ -306,7 +307,7 @@ RunReport Sequencer::run(const SequencerCallbacks& callbacks, const ResumePoint&
       r.object = step.object;
       r.agent = step.agent;
       r.status = StepStatus::skipped;
-      r.reason = observed ? "not run: an earlier step failed and the run stopped" : error;
+      r.reason = observed.ok() ? "not run: an earlier step failed and the run stopped" : observed.message;
       r.world_after = objectPoses(*belief_);
     } else {
       if (callbacks.on_step_start) callbacks.on_step_start(static_cast<int>(i) + 1, step);

@@ -1,6 +1,7 @@
 // show and give as sequence steps: their parameters, the run on the twin
 // (the object ends held up, not placed), and a later step that would need
 // the held object failing with a reason.
+#include <tandem/behaviors/report.hpp>
 #include <tandem/behaviors/sequencer.hpp>
 #include <tandem/behaviors/task_config.hpp>
 #include <tandem/hw/twin_driver.hpp>
@@ -9,6 +10,7 @@
 #include <tandem_test/hold_fixtures.hpp>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 
@@ -90,7 +92,13 @@ TEST(HoldRun, TheShownHorseStaysHeldAndALaterStepNeedingItFailsWithAReason) {
   EXPECT_NE(later.reason.find("the gripper holds 'toy_horse' (an earlier show or give step left it held up)"),
             std::string::npos)
       << later.reason;
+  EXPECT_EQ(later.plan_status, planner::PlanStatus::precondition);
   EXPECT_FALSE(report.success);
+  // The report tells a world that does not allow the task from a search that found nothing.
+  const nlohmann::json j = nlohmann::json::parse(reportJson(report));
+  EXPECT_EQ(j["steps"][0]["plan"]["status"], "success");
+  EXPECT_EQ(j["steps"][1]["plan"], nlohmann::json({{"status", "precondition"}}));
+  EXPECT_TRUE(j["steps"][1]["stages"].empty());
 }
 
 }  // namespace

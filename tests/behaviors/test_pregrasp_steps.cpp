@@ -127,6 +127,7 @@ TEST(PregraspInsertion, LowDirectMarginInsertsTheRotationAndTheStepSucceeds) {
   EXPECT_EQ(jp["why"].get<std::string>(), ins.why);
   EXPECT_NEAR(jp["pivot"]["observed_angle_deg"].get<double>(), ins.outcome->observed_angle / kDeg, 1e-9);
   EXPECT_NEAR(jp["plan"]["object_angle_deg"].get<double>(), ins.plan->object_angle / kDeg, 1e-9);
+  EXPECT_EQ(jp["plan"]["status"], "success");
 }
 
 TEST(PregraspInsertion, HandleFacingAwayFailsDirectlyAndTheInsertedRotationSaysWhyItCannotHelp) {

@@ -1,4 +1,7 @@
+#include "driver_doubles.hpp"
+
 #include <tandem/behaviors/report.hpp>
+#include <tandem/behaviors/sequencer.hpp>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -130,4 +133,51 @@ TEST(Report, AMissingDirectoryThrowsAndLeavesNothing) {
   std::filesystem::remove_all(dir.parent_path());
   EXPECT_THROW(tb::writeReport(dir.string(), sampleReport()), std::runtime_error);
   EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
+// steps[].plan.status: how each planned step's planning ended (success,
+// infeasible, precondition, unavailable); null for a step never planned.
+TEST(PlanStatusReport, AnEmptySearchIsInfeasibleAndTheStepsItStoppedHaveNoPlan) {
+  tandem::twin::Scenario s = tandem_test::demoFirstStep();
+  // A give with no hold point within the robot's reach: the search finds nothing.
+  s.sequence[0].task = "give";
+  s.sequence[0].params["robot_reach"] = {0.1, 0};
+  tandem::twin::StepSpec later;
+  later.task = "make_accessible";
+  later.object = "mug";
+  later.agent = "alice";
+  s.sequence.push_back(later);
+  tandem_test::ForwardingDriver driver(s.scene);
+  tb::Sequencer seq(s, driver);
+  const tb::RunReport r = seq.run();
+  ASSERT_EQ(r.steps.size(), 2u);
+  EXPECT_EQ(r.steps[0].status, tb::StepStatus::failed);
+  EXPECT_EQ(r.steps[0].plan_status, tandem::planner::PlanStatus::infeasible);
+  EXPECT_EQ(r.steps[1].status, tb::StepStatus::skipped);
+  EXPECT_FALSE(r.steps[1].plan_status.has_value());
+
+  const nlohmann::json j = nlohmann::json::parse(tb::reportJson(r));
+  EXPECT_EQ(j["steps"][0]["plan"], nlohmann::json({{"status", "infeasible"}}));
+  EXPECT_FALSE(j["steps"][0]["stages"].empty());  // the stages say why
+  EXPECT_TRUE(j["steps"][1]["plan"].is_null());
+}
+
+TEST(PlanStatusReport, ASuccessfulPlanSaysSoBesideItsPlan) {
+  const tandem::twin::Scenario s = tandem_test::demoFirstStep();
+  tandem_test::ForwardingDriver driver(s.scene);
+  tb::Sequencer seq(s, driver);
+  const tb::RunReport r = seq.run();
+  ASSERT_EQ(r.steps.size(), 1u);
+  ASSERT_EQ(r.steps[0].status, tb::StepStatus::succeeded) << r.steps[0].reason;
+  EXPECT_EQ(r.steps[0].plan_status, tandem::planner::PlanStatus::success);
+  const nlohmann::json j = nlohmann::json::parse(tb::reportJson(r));
+  EXPECT_EQ(j["steps"][0]["plan"]["status"], "success");
+  EXPECT_EQ(j["steps"][0]["plan"]["support"], r.steps[0].plan->support);
+}
+
+TEST(PlanStatusReport, EveryStatusHasItsReportWord) {
+  EXPECT_STREQ(tandem::planner::toString(tandem::planner::PlanStatus::success), "success");
+  EXPECT_STREQ(tandem::planner::toString(tandem::planner::PlanStatus::infeasible), "infeasible");
+  EXPECT_STREQ(tandem::planner::toString(tandem::planner::PlanStatus::precondition), "precondition");
+  EXPECT_STREQ(tandem::planner::toString(tandem::planner::PlanStatus::unavailable), "unavailable");
 }

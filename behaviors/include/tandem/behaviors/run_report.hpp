@@ -54,7 +54,9 @@ struct PregraspInsertionReport {
   std::string why;
   std::optional<double> direct_payload_margin_kg;  ///< of the direct plan, when there was one
   bool succeeded{false};
-  std::string reason;                 ///< why the rotation failed; empty when it succeeded
+  std::string reason;  ///< why the rotation failed; empty when it succeeded
+  /// How the rotation's planning ended; unset when it was never planned.
+  std::optional<planner::PlanStatus> plan_status;
   std::optional<planner::Plan> plan;  ///< the rotation's plan
   std::vector<planner::StageReport> stages;
   std::optional<PivotOutcome> outcome;
@@ -65,7 +67,11 @@ struct StepReport {
   std::string task, object, agent;
   StepStatus status{StepStatus::skipped};
   std::string reason;  ///< empty on success
-  std::optional<planner::Plan> plan;
+  /// How the last attempt's planning ended (success, infeasible, precondition,
+  /// unavailable); unset when the step was not planned (skipped, carried over
+  /// from an earlier run, or the world could not be observed).
+  std::optional<planner::PlanStatus> plan_status;
+  std::optional<planner::Plan> plan;  ///< set when plan_status is success
   std::vector<planner::StageReport> stages;
   double plan_ms{0.0};
   double execute_ms{0.0};

@@ -75,10 +75,13 @@ class Sequencer {
   [[nodiscard]] std::string pregraspNeeded(const twin::StepSpec& spec, const planner::PlanResult& direct,
                                            const StepReport& report) const;
   /// Plans, [dry-runs,] executes and checks a pregrasp_rotate of the
-  /// transport's object, recorded in report.pregrasp_inserted.
-  bool runInsertedRotation(const planner::TaskRequest& transport, const std::string& why,
-                           const planner::PlanResult& direct, StepReport& report);
-  bool observeAndSync(std::string* error);
+  /// transport's object; what happened, for report.pregrasp_inserted
+  /// (succeeded, or the reason it failed).
+  [[nodiscard]] PregraspInsertionReport runInsertedRotation(const planner::TaskRequest& transport,
+                                                            const std::string& why, const planner::PlanResult& direct);
+  /// Observes through the driver and syncs the belief: ok, or the driver's
+  /// failure with the message "observe failed (<code>): <driver's message>".
+  [[nodiscard]] hw::Status observeAndSync();
 
   const twin::Scenario& scenario_;
   hw::Driver& driver_;
