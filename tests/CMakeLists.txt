@@ -110,6 +110,7 @@ tandem_add_planner_test_suite(pregrasp
 # --- planner/tasks (uses every module) ----------------------------------------
 tandem_add_planner_test_suite(tasks
   planner/tasks/test_give.cpp
+  planner/tasks/test_plan_failures.cpp
   planner/tasks/test_hide.cpp
   planner/tasks/test_make_accessible.cpp
   planner/tasks/test_place.cpp
