@@ -12,6 +12,10 @@ tandem_add_module(twin
     src/renderer_egl.cpp
     src/robot_description.cpp
     src/scenario_loader.cpp
+    src/scenario_loader_checks.cpp
+    src/scenario_loader_expectations.cpp
+    src/scenario_loader_scene.cpp
+    src/scenario_loader_sequence.cpp
     src/scene.cpp
     src/urdf_loader.cpp
     src/world.cpp
