@@ -40,7 +40,7 @@ sequence:
   - task: give
     object: bottle
     agent: alice
-    params: {use_simultaneous: 1}
+    params: {use_simultaneous: true}
 expectations:
   success: true
   objects:

@@ -38,7 +38,7 @@ sequence:
   - task: give
     object: bottle
     agent: alice
-    params: {use_simultaneous: 0}
+    params: {use_simultaneous: false}
 expectations:
   success: true
   objects:

@@ -27,6 +27,7 @@ planner::EffortLevel levelOf(twin::SeeEffort effort) {
     case twin::SeeEffort::head: return planner::EffortLevel::arm_or_head;
     case twin::SeeEffort::torso: return planner::EffortLevel::torso;
     case twin::SeeEffort::whole_body: return planner::EffortLevel::whole_body;
+    case twin::SeeEffort::displacement: return planner::EffortLevel::displacement;
   }
   return planner::EffortLevel::none;
 }

@@ -1,170 +1,254 @@
 #include <tandem/behaviors/task_config.hpp>
 
+#include <tandem/planner/human/effort_level.hpp>
 #include <tandem/twin/input_error.hpp>
 
 #include <cmath>
 #include <functional>
 #include <map>
+#include <optional>
+#include <sstream>
+#include <utility>
+#include <vector>
 
 namespace tandem::behaviors {
 
 namespace {
 
+using R = planner::TaskRequest;
+
+/// One parameter name of a task: what it takes and where it lands on the
+/// request. A number or whole number within [min, max] (SI units), true or
+/// false (a flag), or the name of a see-effort level (none … displacement).
 struct ParamField {
-  std::function<void(planner::TaskRequest&, double)> set;
-  double min, max;  // accepted range, SI units
+  enum class Type { number, whole_number, flag, see_effort };
+  Type type{Type::number};
+  double min{0.0}, max{0.0};
+  std::function<void(R&, double)> set_number;
+  std::function<void(R&, bool)> set_flag;
+  std::function<void(R&, planner::EffortLevel)> set_effort;
 };
 
-const std::map<std::string, ParamField>& makeAccessibleFields() {
-  using R = planner::TaskRequest;
-  static const std::map<std::string, ParamField> fields = {
-      {"grid_step", {[](R& r, double v) { r.make_accessible.grid_step = v; }, 0.005, 1.0}},
-      {"edge_margin", {[](R& r, double v) { r.make_accessible.edge_margin = v; }, 0.0, 0.5}},
-      {"min_clearance", {[](R& r, double v) { r.make_accessible.min_clearance = v; }, 0.0, 1.0}},
-      {"max_upright_error", {[](R& r, double v) { r.make_accessible.max_upright_error = v; }, 0.0, M_PI}},
-      {"yaw_step", {[](R& r, double v) { r.make_accessible.yaw_step = v; }, 0.01, 2 * M_PI}},
-      {"drop_height", {[](R& r, double v) { r.make_accessible.drop_height = v; }, 0.0, 0.05}},
-      {"max_triplets", {[](R& r, double v) { r.make_accessible.max_triplets = static_cast<std::size_t>(v); }, 1, 1e5}},
-      {"max_settle_motion", {[](R& r, double v) { r.make_accessible.max_settle_motion = v; }, 0.0, 0.5}},
-      {"approach_distance", {[](R& r, double v) { r.make_accessible.motion.approach_distance = v; }, 0.0, 0.5}},
-      {"lift_height", {[](R& r, double v) { r.make_accessible.motion.lift_height = v; }, 0.0, 0.5}},
-      {"velocity_scale", {[](R& r, double v) { r.make_accessible.motion.velocity_scale = v; }, 0.01, 1.0}},
+ParamField number(std::function<void(R&, double)> set, double min, double max) {
+  return {ParamField::Type::number, min, max, std::move(set), {}, {}};
+}
+/// Counted in whole numbers: a fraction is a mistake, not rounded.
+ParamField wholeNumber(std::function<void(R&, double)> set, double min, double max) {
+  return {ParamField::Type::whole_number, min, max, std::move(set), {}, {}};
+}
+ParamField flag(std::function<void(R&, bool)> set) {
+  return {ParamField::Type::flag, 0.0, 0.0, {}, std::move(set), {}};
+}
+ParamField seeEffort(std::function<void(R&, planner::EffortLevel)> set) {
+  return {ParamField::Type::see_effort, 0.0, 0.0, {}, {}, std::move(set)};
+}
+
+using Fields = std::map<std::string, ParamField>;
+
+// make_accessible's counts take any number and truncate it (they predate the
+// whole-number check of the other tasks).
+const Fields& makeAccessibleFields() {
+  static const Fields fields = {
+      {"grid_step", number([](R& r, double v) { r.make_accessible.grid_step = v; }, 0.005, 1.0)},
+      {"edge_margin", number([](R& r, double v) { r.make_accessible.edge_margin = v; }, 0.0, 0.5)},
+      {"min_clearance", number([](R& r, double v) { r.make_accessible.min_clearance = v; }, 0.0, 1.0)},
+      {"max_upright_error", number([](R& r, double v) { r.make_accessible.max_upright_error = v; }, 0.0, M_PI)},
+      {"yaw_step", number([](R& r, double v) { r.make_accessible.yaw_step = v; }, 0.01, 2 * M_PI)},
+      {"drop_height", number([](R& r, double v) { r.make_accessible.drop_height = v; }, 0.0, 0.05)},
+      {"max_triplets",
+       number([](R& r, double v) { r.make_accessible.max_triplets = static_cast<std::size_t>(v); }, 1, 1e5)},
+      {"max_settle_motion", number([](R& r, double v) { r.make_accessible.max_settle_motion = v; }, 0.0, 0.5)},
+      {"approach_distance", number([](R& r, double v) { r.make_accessible.motion.approach_distance = v; }, 0.0, 0.5)},
+      {"lift_height", number([](R& r, double v) { r.make_accessible.motion.lift_height = v; }, 0.0, 0.5)},
+      {"velocity_scale", number([](R& r, double v) { r.make_accessible.motion.velocity_scale = v; }, 0.01, 1.0)},
       {"max_grasps",
-       {[](R& r, double v) { r.make_accessible.motion.max_grasps = static_cast<std::size_t>(v); }, 1, 1e4}},
+       number([](R& r, double v) { r.make_accessible.motion.max_grasps = static_cast<std::size_t>(v); }, 1, 1e4)},
   };
   return fields;
 }
 
-const std::map<std::string, ParamField>& pregraspRotateFields() {
-  using R = planner::TaskRequest;
+const Fields& pregraspRotateFields() {
   constexpr double kDeg = M_PI / 180.0;
-  static const std::map<std::string, ParamField> fields = {
-      {"angle_step", {[](R& r, double v) { r.pregrasp_rotate.angle_step = v; }, 1.0 * kDeg, 90.0 * kDeg}},
-      {"angle_min", {[](R& r, double v) { r.pregrasp_rotate.angle_min = v; }, -M_PI, 0.0}},
-      {"angle_max", {[](R& r, double v) { r.pregrasp_rotate.angle_max = v; }, 0.0, M_PI}},
-      {"cost_joint", {[](R& r, double v) { r.pregrasp_rotate.cost_joint = static_cast<int>(v); }, 0, 7}},
-      {"handle_min_radius", {[](R& r, double v) { r.pregrasp_rotate.handle_min_radius = v; }, 0.0, 1.0}},
-      {"handle_half_angle", {[](R& r, double v) { r.pregrasp_rotate.handle_half_angle = v; }, 0.0, M_PI}},
-      {"pivot_step", {[](R& r, double v) { r.pregrasp_rotate.pivot_step = v; }, 0.1 * kDeg, 10.0 * kDeg}},
-      {"pivot_velocity_scale", {[](R& r, double v) { r.pregrasp_rotate.pivot_velocity_scale = v; }, 0.01, 1.0}},
-      {"lift_off_height", {[](R& r, double v) { r.pregrasp_rotate.lift_off_height = v; }, 0.005, 0.2}},
-      {"approach_distance", {[](R& r, double v) { r.pregrasp_rotate.motion.approach_distance = v; }, 0.0, 0.5}},
-      {"velocity_scale", {[](R& r, double v) { r.pregrasp_rotate.motion.velocity_scale = v; }, 0.01, 1.0}},
+  static const Fields fields = {
+      {"angle_step", number([](R& r, double v) { r.pregrasp_rotate.angle_step = v; }, 1.0 * kDeg, 90.0 * kDeg)},
+      {"angle_min", number([](R& r, double v) { r.pregrasp_rotate.angle_min = v; }, -M_PI, 0.0)},
+      {"angle_max", number([](R& r, double v) { r.pregrasp_rotate.angle_max = v; }, 0.0, M_PI)},
+      {"cost_joint", wholeNumber([](R& r, double v) { r.pregrasp_rotate.cost_joint = static_cast<int>(v); }, 0, 7)},
+      {"handle_min_radius", number([](R& r, double v) { r.pregrasp_rotate.handle_min_radius = v; }, 0.0, 1.0)},
+      {"handle_half_angle", number([](R& r, double v) { r.pregrasp_rotate.handle_half_angle = v; }, 0.0, M_PI)},
+      {"pivot_step", number([](R& r, double v) { r.pregrasp_rotate.pivot_step = v; }, 0.1 * kDeg, 10.0 * kDeg)},
+      {"pivot_velocity_scale", number([](R& r, double v) { r.pregrasp_rotate.pivot_velocity_scale = v; }, 0.01, 1.0)},
+      {"lift_off_height", number([](R& r, double v) { r.pregrasp_rotate.lift_off_height = v; }, 0.005, 0.2)},
+      {"approach_distance", number([](R& r, double v) { r.pregrasp_rotate.motion.approach_distance = v; }, 0.0, 0.5)},
+      {"velocity_scale", number([](R& r, double v) { r.pregrasp_rotate.motion.velocity_scale = v; }, 0.01, 1.0)},
   };
   return fields;
 }
 
-const std::map<std::string, ParamField>& placeFields() {
-  using R = planner::TaskRequest;
+const Fields& placeFields() {
   constexpr double kFar = 100.0;  // m: region bounds beyond any scene
-  static const std::map<std::string, ParamField> fields = {
-      {"grid_step", {[](R& r, double v) { r.place.grid_step = v; }, 0.005, 1.0}},
-      {"edge_margin", {[](R& r, double v) { r.place.edge_margin = v; }, 0.0, 0.5}},
-      {"min_clearance", {[](R& r, double v) { r.place.min_clearance = v; }, 0.0, 1.0}},
-      {"max_upright_error", {[](R& r, double v) { r.place.max_upright_error = v; }, 0.0, M_PI}},
-      {"yaw_step", {[](R& r, double v) { r.place.yaw_step = v; }, 0.01, 2 * M_PI}},
-      {"drop_height", {[](R& r, double v) { r.place.drop_height = v; }, 0.0, 0.05}},
-      {"relax_upright", {[](R& r, double v) { r.place.relax_upright = v != 0.0; }, 0, 1}},
-      {"region_min_x", {[](R& r, double v) { r.place.region_min_x = v; }, -kFar, kFar}},
-      {"region_min_y", {[](R& r, double v) { r.place.region_min_y = v; }, -kFar, kFar}},
-      {"region_max_x", {[](R& r, double v) { r.place.region_max_x = v; }, -kFar, kFar}},
-      {"region_max_y", {[](R& r, double v) { r.place.region_max_y = v; }, -kFar, kFar}},
-      {"approach_distance", {[](R& r, double v) { r.place.motion.approach_distance = v; }, 0.0, 0.5}},
-      {"lift_height", {[](R& r, double v) { r.place.motion.lift_height = v; }, 0.0, 0.5}},
-      {"velocity_scale", {[](R& r, double v) { r.place.motion.velocity_scale = v; }, 0.01, 1.0}},
-      {"max_grasps", {[](R& r, double v) { r.place.motion.max_grasps = static_cast<std::size_t>(v); }, 1, 1e4}},
+  static const Fields fields = {
+      {"grid_step", number([](R& r, double v) { r.place.grid_step = v; }, 0.005, 1.0)},
+      {"edge_margin", number([](R& r, double v) { r.place.edge_margin = v; }, 0.0, 0.5)},
+      {"min_clearance", number([](R& r, double v) { r.place.min_clearance = v; }, 0.0, 1.0)},
+      {"max_upright_error", number([](R& r, double v) { r.place.max_upright_error = v; }, 0.0, M_PI)},
+      {"yaw_step", number([](R& r, double v) { r.place.yaw_step = v; }, 0.01, 2 * M_PI)},
+      {"drop_height", number([](R& r, double v) { r.place.drop_height = v; }, 0.0, 0.05)},
+      {"relax_upright", flag([](R& r, bool v) { r.place.relax_upright = v; })},
+      {"region_min_x", number([](R& r, double v) { r.place.region_min_x = v; }, -kFar, kFar)},
+      {"region_min_y", number([](R& r, double v) { r.place.region_min_y = v; }, -kFar, kFar)},
+      {"region_max_x", number([](R& r, double v) { r.place.region_max_x = v; }, -kFar, kFar)},
+      {"region_max_y", number([](R& r, double v) { r.place.region_max_y = v; }, -kFar, kFar)},
+      {"approach_distance", number([](R& r, double v) { r.place.motion.approach_distance = v; }, 0.0, 0.5)},
+      {"lift_height", number([](R& r, double v) { r.place.motion.lift_height = v; }, 0.0, 0.5)},
+      {"velocity_scale", number([](R& r, double v) { r.place.motion.velocity_scale = v; }, 0.01, 1.0)},
+      {"max_grasps",
+       wholeNumber([](R& r, double v) { r.place.motion.max_grasps = static_cast<std::size_t>(v); }, 1, 1e4)},
   };
   return fields;
 }
 
 /// hide: `effort` is the level up to which the human must not see the
-/// object, as a whole number (the step params are numbers): 0 none, 1 head,
-/// 2 torso, 3 whole_body, 4 displacement (effort_level.hpp).
-const std::map<std::string, ParamField>& hideFields() {
-  using R = planner::TaskRequest;
-  static const std::map<std::string, ParamField> fields = {
-      {"effort",
-       {[](R& r, double v) { r.hide.effort = static_cast<planner::EffortLevel>(static_cast<int>(v)); }, 0,
-        static_cast<double>(planner::kEffortLevelCount - 1)}},
-      {"grid_step", {[](R& r, double v) { r.hide.grid_step = v; }, 0.005, 1.0}},
-      {"edge_margin", {[](R& r, double v) { r.hide.edge_margin = v; }, 0.0, 0.5}},
-      {"min_clearance", {[](R& r, double v) { r.hide.min_clearance = v; }, 0.0, 1.0}},
-      {"max_upright_error", {[](R& r, double v) { r.hide.max_upright_error = v; }, 0.0, M_PI}},
-      {"yaw_step", {[](R& r, double v) { r.hide.yaw_step = v; }, 0.01, 2 * M_PI}},
-      {"drop_height", {[](R& r, double v) { r.hide.drop_height = v; }, 0.0, 0.05}},
-      {"max_visible_fraction", {[](R& r, double v) { r.hide.max_visible_fraction = v; }, 0.0, 1.0}},
-      {"approach_distance", {[](R& r, double v) { r.hide.motion.approach_distance = v; }, 0.0, 0.5}},
-      {"lift_height", {[](R& r, double v) { r.hide.motion.lift_height = v; }, 0.0, 0.5}},
-      {"velocity_scale", {[](R& r, double v) { r.hide.motion.velocity_scale = v; }, 0.01, 1.0}},
-      {"max_grasps", {[](R& r, double v) { r.hide.motion.max_grasps = static_cast<std::size_t>(v); }, 1, 1e4}},
+/// object, by its name (none, head, torso, whole_body, displacement).
+const Fields& hideFields() {
+  static const Fields fields = {
+      {"effort", seeEffort([](R& r, planner::EffortLevel v) { r.hide.effort = v; })},
+      {"grid_step", number([](R& r, double v) { r.hide.grid_step = v; }, 0.005, 1.0)},
+      {"edge_margin", number([](R& r, double v) { r.hide.edge_margin = v; }, 0.0, 0.5)},
+      {"min_clearance", number([](R& r, double v) { r.hide.min_clearance = v; }, 0.0, 1.0)},
+      {"max_upright_error", number([](R& r, double v) { r.hide.max_upright_error = v; }, 0.0, M_PI)},
+      {"yaw_step", number([](R& r, double v) { r.hide.yaw_step = v; }, 0.01, 2 * M_PI)},
+      {"drop_height", number([](R& r, double v) { r.hide.drop_height = v; }, 0.0, 0.05)},
+      {"max_visible_fraction", number([](R& r, double v) { r.hide.max_visible_fraction = v; }, 0.0, 1.0)},
+      {"approach_distance", number([](R& r, double v) { r.hide.motion.approach_distance = v; }, 0.0, 0.5)},
+      {"lift_height", number([](R& r, double v) { r.hide.motion.lift_height = v; }, 0.0, 0.5)},
+      {"velocity_scale", number([](R& r, double v) { r.hide.motion.velocity_scale = v; }, 0.01, 1.0)},
+      {"max_grasps",
+       wholeNumber([](R& r, double v) { r.hide.motion.max_grasps = static_cast<std::size_t>(v); }, 1, 1e4)},
   };
   return fields;
 }
 
 /// The hold's parameters (show's; give's hold), on the ShowParams `hold` picks.
-std::map<std::string, ParamField> holdFields(planner::ShowParams& (*hold)(planner::TaskRequest&)) {
-  using R = planner::TaskRequest;
+Fields holdFields(planner::ShowParams& (*hold)(R&)) {
   return {
-      {"use_visibility", {[hold](R& r, double v) { hold(r).use_visibility = v != 0.0; }, 0, 1}},
-      {"max_front_angle", {[hold](R& r, double v) { hold(r).max_front_angle = v; }, 0.0, M_PI}},
-      {"max_top_angle", {[hold](R& r, double v) { hold(r).max_top_angle = v; }, 0.0, M_PI}},
-      {"max_wrist_angle", {[hold](R& r, double v) { hold(r).max_wrist_angle = v; }, 0.0, M_PI}},
-      {"min_visible_fraction", {[hold](R& r, double v) { hold(r).min_visible_fraction = v; }, 0.0, 1.0}},
-      {"grid_step", {[hold](R& r, double v) { hold(r).grid_step = v; }, 0.01, 0.5}},
-      {"hold_distance", {[hold](R& r, double v) { hold(r).hold_distance = v; }, 0.1, 2.0}},
-      {"min_distance", {[hold](R& r, double v) { hold(r).min_distance = v; }, 0.1, 2.0}},
-      {"max_distance", {[hold](R& r, double v) { hold(r).max_distance = v; }, 0.1, 2.0}},
-      {"half_width", {[hold](R& r, double v) { hold(r).half_width = v; }, 0.0, 1.0}},
-      {"below_eye", {[hold](R& r, double v) { hold(r).below_eye = v; }, 0.0, 1.5}},
-      {"above_eye", {[hold](R& r, double v) { hold(r).above_eye = v; }, 0.0, 1.0}},
-      {"robot_reach", {[hold](R& r, double v) { hold(r).robot_reach = v; }, 0.1, 3.0}},
-      {"max_places", {[hold](R& r, double v) { hold(r).max_places = static_cast<std::size_t>(v); }, 1, 1e4}},
+      {"use_visibility", flag([hold](R& r, bool v) { hold(r).use_visibility = v; })},
+      {"max_front_angle", number([hold](R& r, double v) { hold(r).max_front_angle = v; }, 0.0, M_PI)},
+      {"max_top_angle", number([hold](R& r, double v) { hold(r).max_top_angle = v; }, 0.0, M_PI)},
+      {"max_wrist_angle", number([hold](R& r, double v) { hold(r).max_wrist_angle = v; }, 0.0, M_PI)},
+      {"min_visible_fraction", number([hold](R& r, double v) { hold(r).min_visible_fraction = v; }, 0.0, 1.0)},
+      {"grid_step", number([hold](R& r, double v) { hold(r).grid_step = v; }, 0.01, 0.5)},
+      {"hold_distance", number([hold](R& r, double v) { hold(r).hold_distance = v; }, 0.1, 2.0)},
+      {"min_distance", number([hold](R& r, double v) { hold(r).min_distance = v; }, 0.1, 2.0)},
+      {"max_distance", number([hold](R& r, double v) { hold(r).max_distance = v; }, 0.1, 2.0)},
+      {"half_width", number([hold](R& r, double v) { hold(r).half_width = v; }, 0.0, 1.0)},
+      {"below_eye", number([hold](R& r, double v) { hold(r).below_eye = v; }, 0.0, 1.5)},
+      {"above_eye", number([hold](R& r, double v) { hold(r).above_eye = v; }, 0.0, 1.0)},
+      {"robot_reach", number([hold](R& r, double v) { hold(r).robot_reach = v; }, 0.1, 3.0)},
+      {"max_places", wholeNumber([hold](R& r, double v) { hold(r).max_places = static_cast<std::size_t>(v); }, 1, 1e4)},
       {"max_orientations",
-       {[hold](R& r, double v) { hold(r).max_orientations = static_cast<std::size_t>(v); }, 1, 1e4}},
-      {"max_feasible", {[hold](R& r, double v) { hold(r).max_feasible = static_cast<std::size_t>(v); }, 1, 1e3}},
-      {"approach_distance", {[hold](R& r, double v) { hold(r).motion.approach_distance = v; }, 0.0, 0.5}},
-      {"lift_height", {[hold](R& r, double v) { hold(r).motion.lift_height = v; }, 0.0, 0.5}},
-      {"velocity_scale", {[hold](R& r, double v) { hold(r).motion.velocity_scale = v; }, 0.01, 1.0}},
+       wholeNumber([hold](R& r, double v) { hold(r).max_orientations = static_cast<std::size_t>(v); }, 1, 1e4)},
+      {"max_feasible",
+       wholeNumber([hold](R& r, double v) { hold(r).max_feasible = static_cast<std::size_t>(v); }, 1, 1e3)},
+      {"approach_distance", number([hold](R& r, double v) { hold(r).motion.approach_distance = v; }, 0.0, 0.5)},
+      {"lift_height", number([hold](R& r, double v) { hold(r).motion.lift_height = v; }, 0.0, 0.5)},
+      {"velocity_scale", number([hold](R& r, double v) { hold(r).motion.velocity_scale = v; }, 0.01, 1.0)},
   };
 }
 
-const std::map<std::string, ParamField>& showFields() {
-  static const std::map<std::string, ParamField> fields =
-      holdFields([](planner::TaskRequest& r) -> planner::ShowParams& { return r.show; });
+const Fields& showFields() {
+  static const Fields fields = holdFields([](R& r) -> planner::ShowParams& { return r.show; });
   return fields;
 }
 
-const std::map<std::string, ParamField>& giveFields() {
-  using R = planner::TaskRequest;
-  static const std::map<std::string, ParamField> fields = [] {
+const Fields& giveFields() {
+  static const Fields fields = [] {
     auto f = holdFields([](R& r) -> planner::ShowParams& { return r.give.hold; });
-    f.emplace("use_simultaneous", ParamField{[](R& r, double v) { r.give.use_simultaneous = v != 0.0; }, 0, 1});
-    f.emplace("max_hand_approach_angle",
-              ParamField{[](R& r, double v) { r.give.max_hand_approach_angle = v; }, 0.0, M_PI});
+    f.emplace("use_simultaneous", flag([](R& r, bool v) { r.give.use_simultaneous = v; }));
+    f.emplace("max_hand_approach_angle", number([](R& r, double v) { r.give.max_hand_approach_angle = v; }, 0.0, M_PI));
     return f;
   }();
   return fields;
 }
 
-/// Parameters counted in whole numbers (a fraction is a mistake, not rounded).
-bool wholeNumber(const std::string& name) {
-  return name == "cost_joint" || name == "max_triplets" || name == "max_grasps" || name == "relax_upright" ||
-         name == "use_visibility" || name == "use_simultaneous" || name == "max_places" || name == "max_orientations" ||
-         name == "max_feasible" || name == "effort";
-}
-
-/// Tasks whose whole-number parameters are checked (make_accessible's predate the check).
-bool checksWholeNumbers(const std::string& task) {
-  return task == "pregrasp_rotate" || task == "place" || task == "show" || task == "give" || task == "hide";
-}
-
-const std::map<std::string, ParamField>& fieldsOf(const std::string& task) {
+const Fields& fieldsOf(const std::string& task) {
   if (task == "pregrasp_rotate") return pregraspRotateFields();
   if (task == "place") return placeFields();
   if (task == "hide") return hideFields();
   if (task == "show") return showFields();
   if (task == "give") return giveFields();
   return makeAccessibleFields();
+}
+
+/// The value as the file wrote it, for a message: a number bare, a word quoted.
+std::string spelled(const twin::StepParam& p) {
+  if (p.kind == twin::StepParam::Kind::word) return "\"" + p.text + "\"";
+  if (!p.text.empty()) return p.text;
+  if (p.kind == twin::StepParam::Kind::boolean) return p.value != 0.0 ? "true" : "false";
+  std::ostringstream out;
+  out << p.value;
+  return out.str();
+}
+
+bool isWholeNumber(const twin::StepParam& p, double min, double max) {
+  return p.kind == twin::StepParam::Kind::number && p.value == std::floor(p.value) && p.value >= min && p.value <= max;
+}
+
+/// The see-effort level named `word`, by the planner's names (effort_level.hpp).
+std::optional<planner::EffortLevel> seeEffortNamed(const std::string& word) {
+  for (const planner::EffortLevel level : planner::levelsOf(planner::Ability::see)) {
+    if (planner::effortName(planner::Ability::see, level) == word) return level;
+  }
+  return std::nullopt;
+}
+
+/// "none, head, torso, whole_body or displacement".
+std::string seeEffortNames() {
+  const std::vector<planner::EffortLevel> levels = planner::levelsOf(planner::Ability::see);
+  std::string names;
+  for (std::size_t i = 0; i < levels.size(); ++i) {
+    names += i == 0 ? "" : i + 1 == levels.size() ? " or " : ", ";
+    names += planner::effortName(planner::Ability::see, levels[i]);
+  }
+  return names;
+}
+
+/// Checks `p` against `field` and sets it on `r`; `reject` throws the
+/// InputError for `name`'s key and line. An old spelling (a flag as 0 or 1,
+/// an effort as its number 0 to 4) is named with the one to write instead.
+void applyParam(const ParamField& field, const std::string& name, const twin::StepParam& p, R& r,
+                const std::function<void(const std::string&)>& reject) {
+  using Kind = twin::StepParam::Kind;
+  switch (field.type) {
+    case ParamField::Type::flag: {
+      if (p.kind == Kind::boolean) return field.set_flag(r, p.value != 0.0);
+      std::string message = "expected true or false, got " + spelled(p);
+      if (isWholeNumber(p, 0, 1)) message += " (write " + name + ": " + (p.value != 0.0 ? "true" : "false") + ")";
+      return reject(message);
+    }
+    case ParamField::Type::see_effort: {
+      if (p.kind == Kind::word) {
+        if (const auto level = seeEffortNamed(p.text)) return field.set_effort(r, *level);
+      }
+      std::string message = "expected an effort to see: " + seeEffortNames() + ", got " + spelled(p);
+      if (isWholeNumber(p, 0, static_cast<double>(planner::kEffortLevelCount - 1))) {
+        const auto level = static_cast<planner::EffortLevel>(static_cast<int>(p.value));
+        message += " (write " + name + ": " + std::string(planner::effortName(planner::Ability::see, level)) + ")";
+      }
+      return reject(message);
+    }
+    case ParamField::Type::number:
+    case ParamField::Type::whole_number: break;
+  }
+  if (p.kind != Kind::number) return reject("expected a number, got " + spelled(p));
+  if (!(p.value >= field.min && p.value <= field.max)) {
+    return reject("expected a value in [" + std::to_string(field.min) + ", " + std::to_string(field.max) + "], got " +
+                  std::to_string(p.value));
+  }
+  if (field.type == ParamField::Type::whole_number && p.value != std::floor(p.value)) {
+    return reject("expected a whole number, got " + std::to_string(p.value));
+  }
+  field.set_number(r, p.value);
 }
 
 }  // namespace
@@ -181,23 +265,16 @@ planner::TaskRequest makeTaskRequest(const twin::Scenario& scenario, const twin:
   // make_accessible, pregrasp_rotate, place, hide, show and give have planners; other tasks take make_accessible's names.
   const auto& fields = fieldsOf(step.task);
   for (const auto& [name, param] : step.params) {
+    const auto reject = [&](const std::string& message) {
+      throw twin::InputError(scenario.source_path, param.line, where + name, message);
+    };
     auto it = fields.find(name);
     if (it == fields.end()) {
       std::string known;
       for (const auto& [k, f] : fields) known += (known.empty() ? "" : ", ") + k;
-      throw twin::InputError(scenario.source_path, param.line, where + name,
-                             "unknown parameter for task '" + step.task + "'; expected one of: " + known);
+      reject("unknown parameter for task '" + step.task + "'; expected one of: " + known);
     }
-    if (!(param.value >= it->second.min && param.value <= it->second.max)) {
-      throw twin::InputError(scenario.source_path, param.line, where + name,
-                             "expected a value in [" + std::to_string(it->second.min) + ", " +
-                                 std::to_string(it->second.max) + "], got " + std::to_string(param.value));
-    }
-    if (checksWholeNumbers(step.task) && wholeNumber(name) && param.value != std::floor(param.value)) {
-      throw twin::InputError(scenario.source_path, param.line, where + name,
-                             "expected a whole number, got " + std::to_string(param.value));
-    }
-    it->second.set(r, param.value);
+    applyParam(it->second, name, param, r, reject);
   }
   if (step.task == "show" || step.task == "give") {
     // The box of hold points must not be empty: max_distance above min_distance.

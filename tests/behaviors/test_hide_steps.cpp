@@ -1,5 +1,5 @@
 // hide as a sequence step: its parameters map onto the hide request, the
-// effort level as a whole number (0 none … 4 displacement), and
+// effort level by its see-effort name (none … displacement), and
 // scenarios/hide_two.yaml run on the twin, the world checked after it as the
 // scenario's expectations do.
 #include <tandem/behaviors/sequencer.hpp>
@@ -19,18 +19,20 @@ namespace {
 
 // place_on_box.yaml's first step turned into a hide step (only the step's
 // fields matter to makeTaskRequest).
-twin::Scenario hideStep(const std::string& name, double value) {
+twin::Scenario hideStep(const std::string& name, const twin::StepParam& value) {
   twin::Scenario s = twin::loadScenario(tandem_test::sourcePath("scenarios/place_on_box.yaml"), twin::AssetResolver{});
   s.sequence[0].task = "hide";
   s.sequence[0].agent = "alice";
   s.sequence[0].support.clear();
   s.sequence[0].params.clear();
-  s.sequence[0].params[name] = {value, 12};
+  s.sequence[0].params[name] = value;
   return s;
 }
 
+twin::StepParam effort(const std::string& level) { return twin::StepParam::word(level, 12); }
+
 TEST(HideParams, MapOntoTheHideRequest) {
-  twin::Scenario s = hideStep("effort", 2.0);
+  twin::Scenario s = hideStep("effort", effort("torso"));
   s.sequence[0].params["max_visible_fraction"] = {0.02, 13};
   s.sequence[0].params["min_clearance"] = {0.05, 14};
   const planner::TaskRequest r = makeTaskRequest(s, 0);
@@ -40,26 +42,71 @@ TEST(HideParams, MapOntoTheHideRequest) {
   EXPECT_NEAR(r.hide.max_visible_fraction, 0.02, 1e-12);
   EXPECT_NEAR(r.hide.min_clearance, 0.05, 1e-12);
   EXPECT_NEAR(r.hide.grid_step, 0.04, 1e-12);  // the default
-  EXPECT_EQ(makeTaskRequest(hideStep("effort", 0.0), 0).hide.effort, planner::EffortLevel::none);
-  EXPECT_EQ(makeTaskRequest(hideStep("effort", 4.0), 0).hide.effort, planner::EffortLevel::displacement);
+}
+
+TEST(HideParams, EffortTakesEveryLevelToSeeByName) {
+  const auto levelOf = [](const std::string& name) {
+    return makeTaskRequest(hideStep("effort", effort(name)), 0).hide.effort;
+  };
+  EXPECT_EQ(levelOf("none"), planner::EffortLevel::none);
+  EXPECT_EQ(levelOf("head"), planner::EffortLevel::arm_or_head);
+  EXPECT_EQ(levelOf("torso"), planner::EffortLevel::torso);
+  EXPECT_EQ(levelOf("whole_body"), planner::EffortLevel::whole_body);
+  EXPECT_EQ(levelOf("displacement"), planner::EffortLevel::displacement);
 }
 
 TEST(HideParams, TheDefaultEffortIsTheLeast) {
-  const planner::TaskRequest r = makeTaskRequest(hideStep("grid_step", 0.05), 0);
+  const planner::TaskRequest r = makeTaskRequest(hideStep("grid_step", {0.05, 12}), 0);
   EXPECT_EQ(r.hide.effort, planner::EffortLevel::none);
   EXPECT_NEAR(r.hide.max_visible_fraction, 0.05, 1e-12);  // the hide band's maximum
 }
 
-TEST(HideParams, AFractionalEffortIsRejected) {
-  tandem_test::expectBadStepParam(hideStep("effort", 1.5), 0, "effort", 1.5, "expected a whole number");
+constexpr const char* kEffortExpected =
+    "expected an effort to see: none, head, torso, whole_body or displacement, got ";
+
+// The old spelling, a level's number, names the one to write instead.
+TEST(HideParams, AnEffortNumberNamesTheLevelToWrite) {
+  tandem_test::expectBadStepParam(hideStep("grid_step", {0.05, 12}), 0, "effort", 2.0,
+                                  std::string(kEffortExpected) + "2 (write effort: torso)");
+  tandem_test::expectBadStepParam(hideStep("grid_step", {0.05, 12}), 0, "effort", 0.0,
+                                  std::string(kEffortExpected) + "0 (write effort: none)");
+  tandem_test::expectBadStepParam(hideStep("grid_step", {0.05, 12}), 0, "effort", 4.0,
+                                  std::string(kEffortExpected) + "4 (write effort: displacement)");
 }
-TEST(HideParams, AnEffortBeyondDisplacementIsRejected) {
-  tandem_test::expectBadStepParam(hideStep("effort", 5.0), 0, "effort", 5.0,
-                                  "expected a value in [0.000000, 4.000000]");
+TEST(HideParams, ANumberThatIsNoLevelIsRejectedWithoutAHint) {
+  for (const double v : {1.5, 5.0, -1.0}) {
+    const twin::StepParam p = twin::StepParam::number(v, 12);
+    try {
+      (void)makeTaskRequest(hideStep("effort", p), 0);
+      FAIL() << "expected an InputError for effort " << v;
+    } catch (const twin::InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(kEffortExpected), std::string::npos) << what;
+      EXPECT_EQ(what.find("(write"), std::string::npos) << what;
+    }
+  }
+}
+TEST(HideParams, AReachLevelOrAFlagIsNoEffortToSee) {
+  tandem_test::expectBadStepParam(hideStep("grid_step", {0.05, 12}), 0, "effort", twin::StepParam::word("arm", 0),
+                                  std::string(kEffortExpected) + "\"arm\"");
+  tandem_test::expectBadStepParam(hideStep("grid_step", {0.05, 12}), 0, "effort", twin::StepParam::boolean(true, 0),
+                                  std::string(kEffortExpected) + "true");
+}
+TEST(HideParams, AWordForANumberIsRejected) {
+  tandem_test::expectBadStepParam(hideStep("grid_step", {0.05, 12}), 0, "min_clearance",
+                                  twin::StepParam::word("torso", 0), "expected a number, got \"torso\"");
 }
 TEST(HideParams, AnUnknownParameterListsTheHideOnes) {
-  tandem_test::expectBadStepParam(hideStep("region_min_x", 0.1), 0, "region_min_x", 0.1,
+  tandem_test::expectBadStepParam(hideStep("region_min_x", {0.1, 12}), 0, "region_min_x", 0.1,
                                   "unknown parameter for task 'hide'; expected one of: approach_distance");
+}
+
+// The whole message for the old spelling in a file: file, line, key, the expected
+// names and the one to write (tests/data/scenarios/bad_cli/hide_effort_number.yaml).
+TEST(HideParams, TheOldEffortSpellingInAFileGivesOneMessage) {
+  const std::string path = tandem_test::sourcePath("tests/data/scenarios/bad_cli/hide_effort_number.yaml");
+  EXPECT_EQ(tandem_test::stepParamError(path),
+            path + ":28: sequence[0].params.effort: " + kEffortExpected + "2 (write effort: torso)");
 }
 
 twin::Scenario hideTwo() {

@@ -7,6 +7,7 @@
 #include <tandem/twin/input_error.hpp>
 #include <tandem_test/bad_step_param.hpp>
 #include <tandem_test/hold_fixtures.hpp>
+#include <tandem_test/scene_fixtures.hpp>
 
 #include <gtest/gtest.h>
 
@@ -17,7 +18,7 @@ namespace {
 
 TEST(HoldParams, MapOntoTheShowAndGiveRequests) {
   twin::Scenario s = tandem_test::scenarioFile("show_horse.yaml");
-  s.sequence[0].params["use_visibility"] = {0.0, 40};
+  s.sequence[0].params["use_visibility"] = twin::StepParam::boolean(false, 40);
   s.sequence[0].params["max_front_angle"] = {0.5, 41};
   s.sequence[0].params["grid_step"] = {0.08, 42};
   s.sequence[0].params["max_feasible"] = {3.0, 43};
@@ -31,7 +32,7 @@ TEST(HoldParams, MapOntoTheShowAndGiveRequests) {
   EXPECT_EQ(r.show.max_feasible, 3u);
 
   twin::Scenario g = tandem_test::scenarioFile("give_bottle.yaml");
-  g.sequence[0].params["use_simultaneous"] = {0.0, 44};
+  g.sequence[0].params["use_simultaneous"] = twin::StepParam::boolean(false, 44);
   g.sequence[0].params["hold_distance"] = {0.5, 45};
   const planner::TaskRequest rg = makeTaskRequest(g, 0);
   EXPECT_EQ(rg.task, "give");
@@ -40,13 +41,44 @@ TEST(HoldParams, MapOntoTheShowAndGiveRequests) {
   EXPECT_NEAR(rg.show.hold_distance, planner::ShowParams{}.hold_distance, 1e-12);  // show's own untouched
 }
 
-TEST(HoldParams, FractionalSwitchesAreRejected) {
+TEST(HoldParams, SwitchesTakeTrueOrFalse) {
+  twin::Scenario s = tandem_test::scenarioFile("show_horse.yaml");
+  s.sequence[0].params["use_visibility"] = twin::StepParam::boolean(true, 40);
+  EXPECT_TRUE(makeTaskRequest(s, 0).show.use_visibility);
+  twin::Scenario g = tandem_test::scenarioFile("give_bottle.yaml");
+  g.sequence[0].params["use_simultaneous"] = twin::StepParam::boolean(true, 44);
+  g.sequence[0].params["use_visibility"] = twin::StepParam::boolean(false, 45);
+  const planner::TaskRequest rg = makeTaskRequest(g, 0);
+  EXPECT_TRUE(rg.give.use_simultaneous);
+  EXPECT_FALSE(rg.give.hold.use_visibility);
+}
+
+// The old spellings 0 and 1 name the one to write instead.
+TEST(HoldParams, ASwitchWrittenAsANumberNamesTheSpellingToWrite) {
+  tandem_test::expectBadStepParam(tandem_test::scenarioFile("show_horse.yaml"), 0, "use_visibility", 0.0,
+                                  "expected true or false, got 0 (write use_visibility: false)");
+  tandem_test::expectBadStepParam(tandem_test::scenarioFile("give_bottle.yaml"), 0, "use_simultaneous", 1.0,
+                                  "expected true or false, got 1 (write use_simultaneous: true)");
+}
+
+TEST(HoldParams, ASwitchIsNeitherAFractionNorAWord) {
   tandem_test::expectBadStepParam(tandem_test::scenarioFile("show_horse.yaml"), 0, "use_visibility", 0.5,
-                                  "expected a whole number");
-  tandem_test::expectBadStepParam(tandem_test::scenarioFile("give_bottle.yaml"), 0, "use_simultaneous", 0.5,
-                                  "expected a whole number");
+                                  "expected true or false, got 0.5");
+  tandem_test::expectBadStepParam(tandem_test::scenarioFile("give_bottle.yaml"), 0, "use_simultaneous",
+                                  twin::StepParam::word("yes", 0), "expected true or false, got \"yes\"");
   tandem_test::expectBadStepParam(tandem_test::scenarioFile("show_horse.yaml"), 0, "max_places", 2.5,
                                   "expected a whole number");
+  tandem_test::expectBadStepParam(tandem_test::scenarioFile("show_horse.yaml"), 0, "max_places",
+                                  twin::StepParam::boolean(true, 0), "expected a number, got true");
+}
+
+// The whole message for the old spelling in a file: file, line, key, what
+// is expected and what to write (tests/data/scenarios/bad_cli/).
+TEST(HoldParams, TheOldSwitchSpellingInAFileGivesOneMessage) {
+  const std::string path = tandem_test::sourcePath("tests/data/scenarios/bad_cli/show_visibility_number.yaml");
+  EXPECT_EQ(
+      tandem_test::stepParamError(path),
+      path + ":28: sequence[0].params.use_visibility: expected true or false, got 0 (write use_visibility: false)");
 }
 
 TEST(HoldParams, OutOfRangeAnglesAreRejected) {
@@ -60,7 +92,8 @@ TEST(HoldParams, AnEmptyBoxOfHoldPointsNamesTheKey) {
 }
 
 TEST(HoldParams, GiveOnlyNameIsUnknownToShow) {
-  tandem_test::expectBadStepParam(tandem_test::scenarioFile("show_horse.yaml"), 0, "use_simultaneous", 1,
+  tandem_test::expectBadStepParam(tandem_test::scenarioFile("show_horse.yaml"), 0, "use_simultaneous",
+                                  twin::StepParam::boolean(true, 0),
                                   "unknown parameter for task 'show'; expected one of: ");
 }
 

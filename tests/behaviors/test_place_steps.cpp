@@ -23,7 +23,7 @@ twin::Scenario placeScenario() {
 
 TEST(PlaceParams, MapOntoThePlaceRequest) {
   twin::Scenario s = placeScenario();
-  s.sequence[0].params["relax_upright"] = {1.0, 20};
+  s.sequence[0].params["relax_upright"] = twin::StepParam::boolean(true, 20);
   s.sequence[0].params["min_clearance"] = {0.04, 21};
   const planner::TaskRequest r = makeTaskRequest(s, 0);
   EXPECT_EQ(r.task, "place");
@@ -40,8 +40,10 @@ TEST(PlaceParams, MapOntoThePlaceRequest) {
   EXPECT_NEAR(r1.place.region_max_y, -0.20, 1e-12);
 }
 
-TEST(PlaceParams, FractionalRelaxUprightIsRejected) {
-  tandem_test::expectBadStepParam(placeScenario(), 1, "relax_upright", 0.5, "expected a whole number");
+TEST(PlaceParams, RelaxUprightIsTrueOrFalse) {
+  tandem_test::expectBadStepParam(placeScenario(), 1, "relax_upright", 1.0,
+                                  "expected true or false, got 1 (write relax_upright: true)");
+  tandem_test::expectBadStepParam(placeScenario(), 1, "relax_upright", 0.5, "expected true or false, got 0.5");
 }
 
 TEST(PlaceParams, EmptyRegionNamesTheMaxKey) {
@@ -63,7 +65,7 @@ TEST(PlaceRun, RelaxedUprightIsInTheReport) {
     o.top = Eigen::Vector3d(1, 1, 1).normalized();  // no face of the box turns it up
     o.front = Eigen::Vector3d(1, -1, 0).normalized();
   }
-  s.sequence[1].params["relax_upright"] = {1.0, 0};
+  s.sequence[1].params["relax_upright"] = twin::StepParam::boolean(true, 0);
   hw::TwinDriver driver(s.scene);
   Sequencer seq(s, driver);
   const RunReport report = seq.run();

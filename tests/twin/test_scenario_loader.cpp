@@ -311,6 +311,11 @@ const BadCase kBadCases[] = {
     BadCase{"fallback_skip.yaml", "sequence[0].on_failure.fallback[0].on_failure",
             "expected abort or {retry: N} (inside a fallback), got \"skip\""},
     BadCase{"fallback_unknown_object.yaml", "sequence[0].on_failure.fallback[0].object", "unknown object \"cup\""},
+    // Step params: a scalar each; one that is not true, false or a word is a number or an angle.
+    BadCase{"param_not_scalar.yaml", "sequence[0].params.grid_step",
+            "expected a number, true or false, or a word, got a list"},
+    BadCase{"param_bad_angle.yaml", "sequence[0].params.max_upright_error",
+            "expected an angle: a number in rad or a string such as \"30deg\", got \"10 degrees\""},
     // Pre-grasp rotation before a transport step (pregrasp) and its expectations.
     BadCase{"pregrasp_auto_not_bool.yaml", "sequence[0].pregrasp.auto", "expected true or false"},
     BadCase{"pregrasp_negative_margin.yaml", "sequence[0].pregrasp.min_payload_margin_kg",
@@ -331,7 +336,7 @@ const BadCase kBadCases[] = {
     BadCase{"expect_hidden_fraction_range.yaml", "expectations.objects[0].max_visible_fraction",
             "expected a fraction in [0, 1], got -0.1"},
     BadCase{"expect_hidden_effort_unknown.yaml", "expectations.objects[0].hidden_effort",
-            "expected an effort to see: none, head, torso or whole_body, got \"arm\""},
+            "expected an effort to see: none, head, torso, whole_body or displacement, got \"arm\""},
     BadCase{"expect_refinement_alone.yaml", "expectations.objects[0].max_front_angle", "refines faces_eye"},
     BadCase{"expect_faces_and_hidden.yaml", "expectations.objects[0].hidden_from",
             "cannot both face alice's eye and be hidden from it"},
@@ -380,6 +385,21 @@ class InlineScenarioTest : public ::testing::Test {
     return loadScenario(path_, AssetResolver{});
   }
 
+  // The same scene with a human, alice, one step `step` (a flow map) and
+  // `tail` (e.g. expectations) after the sequence.
+  Scenario loadWithStep(const std::string& step, const std::string& tail = "") {
+    const std::string data = TANDEM_TEST_DATA_DIR;
+    std::ofstream(path_) << "name: inline\n"
+                         << "robot:\n  urdf: " << data << "/urdf/arm.urdf\n"
+                         << "  arm: {base_link: base, tip_link: tool}\n"
+                         << "humans:\n  - {name: alice}\n"
+                         << "objects:\n  - name: box\n    mesh: " << data << "/meshes/cube.obj\n"
+                         << "    mass: 1\n    front: [1, 0, 0]\n    top: [0, 0, 1]\n"
+                         << "sequence:\n  - " << step << "\n"
+                         << tail;
+    return loadScenario(path_, AssetResolver{});
+  }
+
   std::string path_ =
       (std::filesystem::temp_directory_path() / ("tandem_inline_" + std::to_string(::getpid()) + ".yaml")).string();
 };
@@ -417,6 +437,48 @@ TEST_F(InlineScenarioTest, AngleUnits) {
 
 TEST_F(InlineScenarioTest, QuotedNumberIsNotAnAngle) {
   EXPECT_THROW((void)loadWithObjectPose("{rpy: [0, 0, \"0.5\"]}"), InputError);
+}
+
+// The loader keeps each param as written; the task that reads it decides
+// which names take a number, true or false, or a word (behaviors/task_config).
+TEST_F(InlineScenarioTest, StepParamsKeepTheirKindAndSpelling) {
+  const Scenario s = loadWithStep(
+      "{task: pregrasp_rotate, object: box, params: {a: 0.5, b: \"30deg\", c: true, d: False, e: whole_body, "
+      "f: \"true\", g: 1}}");
+  const auto& p = s.sequence[0].params;
+  using Kind = StepParam::Kind;
+  ASSERT_EQ(p.size(), 7u);
+  EXPECT_EQ(p.at("a").kind, Kind::number);
+  EXPECT_DOUBLE_EQ(p.at("a").value, 0.5);
+  EXPECT_EQ(p.at("b").kind, Kind::number);
+  EXPECT_NEAR(p.at("b").value, 30 * kDeg, kTol);
+  EXPECT_EQ(p.at("b").text, "30deg");
+  EXPECT_EQ(p.at("c").kind, Kind::boolean);
+  EXPECT_DOUBLE_EQ(p.at("c").value, 1.0);
+  EXPECT_EQ(p.at("d").kind, Kind::boolean);
+  EXPECT_DOUBLE_EQ(p.at("d").value, 0.0);
+  EXPECT_EQ(p.at("d").text, "False");
+  EXPECT_EQ(p.at("e").kind, Kind::word);
+  EXPECT_EQ(p.at("e").text, "whole_body");
+  EXPECT_EQ(p.at("f").kind, Kind::word);  // quoted: a string, not a boolean
+  EXPECT_EQ(p.at("f").text, "true");
+  EXPECT_EQ(p.at("g").kind, Kind::number);  // the old spelling of a flag is a number here
+  EXPECT_EQ(p.at("g").text, "1");
+  for (const auto& [name, param] : p) EXPECT_EQ(param.line, 14) << name;
+}
+
+TEST_F(InlineScenarioTest, HiddenEffortTakesEveryLevelToSeeUpToDisplacement) {
+  const auto effortOf = [&](const std::string& level) {
+    const Scenario s = loadWithStep(
+        "{task: pregrasp_rotate, object: box}",
+        "expectations:\n  objects:\n    - {object: box, hidden_from: alice, hidden_effort: " + level + "}\n");
+    return s.expectations.objects.at(0).hidden_effort.value();
+  };
+  EXPECT_EQ(effortOf("none"), SeeEffort::none);
+  EXPECT_EQ(effortOf("head"), SeeEffort::head);
+  EXPECT_EQ(effortOf("torso"), SeeEffort::torso);
+  EXPECT_EQ(effortOf("whole_body"), SeeEffort::whole_body);
+  EXPECT_EQ(effortOf("displacement"), SeeEffort::displacement);
 }
 
 TEST_F(InlineScenarioTest, RpyAndQuaternionTogetherAreRejected) {

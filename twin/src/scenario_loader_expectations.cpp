@@ -25,7 +25,8 @@ SeeEffort seeEffort(const Value& v) {
   if (name == "head") return SeeEffort::head;
   if (name == "torso") return SeeEffort::torso;
   if (name == "whole_body") return SeeEffort::whole_body;
-  v.fail("expected an effort to see: none, head, torso or whole_body, got \"" + name + "\"");
+  if (name == "displacement") return SeeEffort::displacement;
+  v.fail("expected an effort to see: none, head, torso, whole_body or displacement, got \"" + name + "\"");
 }
 
 // A key that only means something next to `owner` (e.g. max_front_angle

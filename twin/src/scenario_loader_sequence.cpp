@@ -1,5 +1,6 @@
 // The sequence of a scenario file: its steps, their failure policies,
 // parameters and pre-grasp insertion.
+#include <cctype>
 #include <cmath>
 #include <set>
 #include <string>
@@ -23,6 +24,38 @@ std::string joined(const std::set<std::string, std::less<>>& names) {
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
   return out;
+}
+
+// A bare word such as `torso` or `whole_body`: a letter or '_', then letters,
+// digits and '_'. Anything else that is not true or false is read as a number.
+bool isWord(const std::string& s) {
+  const auto letter = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; };
+  if (s.empty() || !letter(s.front())) return false;
+  for (const char c : s) {
+    if (!letter(c) && !std::isdigit(static_cast<unsigned char>(c))) return false;
+  }
+  return true;
+}
+
+// One entry of `params`, kept as written: which names take a number, true or
+// false, or a word is up to the task that reads them (behaviors/task_config).
+StepParam stepParam(const Value& v) {
+  if (!v.node().IsScalar()) {
+    v.fail(std::string("expected a number, true or false, or a word, got ") + (v.isMap()        ? "a map"
+                                                                               : v.isSequence() ? "a list"
+                                                                                                : "nothing"));
+  }
+  const std::string text = v.asString();
+  StepParam p;
+  if (v.isBool()) {
+    p = StepParam::boolean(v.asBool(), v.line());
+  } else if (isWord(text)) {
+    p = StepParam::word(text, v.line());
+  } else {
+    p = StepParam::number(v.asAngle(), v.line());
+  }
+  p.text = text;
+  return p;
 }
 
 // pregrasp: {auto: BOOL, min_payload_margin_kg: KG} on a transport step.
@@ -108,9 +141,7 @@ StepSpec step(const Value& v, const Scene& scene, bool nested) {
   }
   if (auto f = map.optional("on_failure")) failurePolicy(*f, scene, nested, s);
   if (auto p = map.optional("params")) {
-    for (const auto& [name, value] : yaml::mapEntries(*p)) {
-      s.params[name] = StepParam{value.asAngle(), value.line()};
-    }
+    for (const auto& [name, value] : yaml::mapEntries(*p)) { s.params[name] = stepParam(value); }
   }
   if (auto p = map.optional("pregrasp")) s.pregrasp = pregraspInsertion(*p, s.task);
   return s;

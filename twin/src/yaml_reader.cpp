@@ -65,6 +65,10 @@ NumberStatus parseNumber(std::string_view s, double& out) {
 
 std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
+// The YAML 1.2 core schema's booleans.
+bool spellsTrue(std::string_view s) { return isOneOf(s, {"true", "True", "TRUE"}); }
+bool spellsFalse(std::string_view s) { return isOneOf(s, {"false", "False", "FALSE"}); }
+
 // Extrinsic roll (x), pitch (y), yaw (z), as URDF: R = Rz(yaw) Ry(pitch) Rx(roll).
 Eigen::Quaterniond fromRpy(double roll, double pitch, double yaw) {
   return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
@@ -129,11 +133,14 @@ std::uint64_t Value::asUnsigned() const {
 
 bool Value::asBool() const {
   const std::string& s = scalar("true or false");
-  if (!isQuotedString()) {
-    if (isOneOf(s, {"true", "True", "TRUE"})) return true;
-    if (isOneOf(s, {"false", "False", "FALSE"})) return false;
-  }
+  if (isBool()) return spellsTrue(s);
   fail("expected true or false, got " + quoted(s));
+}
+
+bool Value::isBool() const {
+  if (!node_.IsScalar() || isQuotedString()) return false;
+  const std::string& s = node_.Scalar();
+  return spellsTrue(s) || spellsFalse(s);
 }
 
 double Value::asAngle() const {

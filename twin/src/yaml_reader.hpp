@@ -49,6 +49,8 @@ class Value {
   [[nodiscard]] std::uint64_t asUnsigned() const;
   /// true or false.
   [[nodiscard]] bool asBool() const;
+  /// Whether asBool would read this node: an unquoted true or false.
+  [[nodiscard]] bool isBool() const;
   /// rad: a number is radians; a string "30deg", "30 deg" (or "0.5rad") has a unit.
   [[nodiscard]] double asAngle() const;
   /// A list of exactly `n` numbers.

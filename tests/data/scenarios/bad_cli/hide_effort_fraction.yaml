@@ -1,4 +1,4 @@
-# Bad input: a hide step's effort level is a whole number (0 none .. 4 displacement)
+# Bad input: a hide step's effort is a see-effort name (none .. displacement), not a fraction.
 name: bad_example
 robot:
   urdf: ../../urdf/arm.urdf

@@ -1,4 +1,4 @@
-# Bad input: a hide step's effort level beyond displacement (4)
+# Bad input: a hide step's effort is a see-effort name, not a number beyond the levels (7).
 name: bad_example
 robot:
   urdf: ../../urdf/arm.urdf

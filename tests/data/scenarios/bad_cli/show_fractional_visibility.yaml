@@ -1,4 +1,4 @@
-# Bad input: show's use_visibility is a switch (0 or 1), not a fraction.
+# Bad input: show's use_visibility is true or false, not a fraction.
 name: bad_example
 robot:
   urdf: ../../urdf/arm.urdf

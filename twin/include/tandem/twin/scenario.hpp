@@ -7,6 +7,7 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tandem::twin {
@@ -17,11 +18,24 @@ namespace tandem::twin {
 /// StepSpec::fallback steps in order until one succeeds.
 enum class FailurePolicy { abort, skip, retry, fallback };
 
-/// A task parameter as written in the file, kept with its line so the code
-/// that maps it onto a task's config can report a bad key precisely.
+/// A task parameter as written in the file, kept with its line and spelling
+/// so the code that maps it onto a task's config (which alone knows what
+/// each name takes) can report a bad key precisely.
 struct StepParam {
-  double value{0.0};
-  int line{0};
+  /// How the value is written: a number (an angle may be "30deg"), `true` or
+  /// `false`, or a word such as `torso` (a name from a fixed set).
+  enum class Kind { number, boolean, word };
+
+  double value{0.0};  ///< number: SI units (angles in rad); boolean: 1 (true) or 0 (false); word: 0
+  int line{0};        ///< line in the scenario file; 0 when not read from one
+  Kind kind{Kind::number};
+  std::string text{};  ///< as written in the file; a word's spelling; empty when built in code
+
+  [[nodiscard]] static StepParam number(double value, int line) { return {value, line, Kind::number, {}}; }
+  [[nodiscard]] static StepParam boolean(bool value, int line) {
+    return {value ? 1.0 : 0.0, line, Kind::boolean, value ? "true" : "false"};
+  }
+  [[nodiscard]] static StepParam word(std::string text, int line) { return {0.0, line, Kind::word, std::move(text)}; }
 };
 
 /// The largest `retry: N` a scenario may ask for.
@@ -52,8 +66,9 @@ struct StepSpec {
 };
 
 /// A human's effort to see (Pandey et al. 2012, §III-E), least first: the
-/// levels an expectation can name (`hidden_effort`).
-enum class SeeEffort { none, head, torso, whole_body };
+/// levels an expectation can name (`hidden_effort`), spelled as the
+/// planner's EffortLevel names for seeing.
+enum class SeeEffort { none, head, torso, whole_body, displacement };
 
 /// rad (60°): the paper's Φ and θ bounds for an object facing the eye (§III-F).
 inline constexpr double kDefaultMaxFaceAngle = 60.0 * std::numbers::pi / 180.0;
