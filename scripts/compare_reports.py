@@ -7,7 +7,13 @@ report.json files, timings aside: every value the older build reports must be
 equal in the newer one. Keys that only the newer build writes are listed, not
 failed, so a report may grow.
 
-  scripts/compare_reports.py OLD_TANDEM NEW_TANDEM [--scenarios DIR] [--out DIR]
+When the scenario format changed between the builds, --old-scenarios gives
+the old build its own copy of the scenarios (the files as they were before
+the migration): each new file is run by the new build and the old file of
+the same name by the old build. A new scenario with no old file of its name
+fails; old files with no new one are listed.
+
+  scripts/compare_reports.py OLD_TANDEM NEW_TANDEM [--scenarios DIR] [--old-scenarios DIR] [--out DIR]
 
 Exit 0 when every scenario's reports agree, 1 when any differs, 2 on bad
 arguments.
@@ -74,7 +80,10 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("old")
     parser.add_argument("new")
-    parser.add_argument("--scenarios", default=str(pathlib.Path(__file__).resolve().parent.parent / "scenarios"))
+    parser.add_argument("--scenarios", default=str(pathlib.Path(__file__).resolve().parent.parent / "scenarios"),
+                        help="the scenarios the new build runs (default: the repository's scenarios/)")
+    parser.add_argument("--old-scenarios", default=None,
+                        help="the scenarios the old build runs, matched by file name (default: --scenarios)")
     parser.add_argument("--out", default=None, help="where the two runs write (default: a new temp directory)")
     args = parser.parse_args()
     for binary in (args.old, args.new):
@@ -85,11 +94,23 @@ def main():
     if not scenarios:
         print(f"compare_reports: no *.yaml in '{args.scenarios}'", file=sys.stderr)
         return 2
+    old_dir = pathlib.Path(args.old_scenarios or args.scenarios)
+    if not old_dir.is_dir():
+        print(f"compare_reports: --old-scenarios '{old_dir}' is not a directory", file=sys.stderr)
+        return 2
+    unmatched = sorted(p.name for p in old_dir.glob("*.yaml") if not (pathlib.Path(args.scenarios) / p.name).exists())
+    if unmatched:
+        print(f"compare_reports: old scenarios with no new file of their name (not compared): {', '.join(unmatched)}")
     out = pathlib.Path(args.out or tempfile.mkdtemp(prefix="tandem-compare-"))
     failed = 0
     for scenario in scenarios:
-        reports = [run(binary, scenario, out / side / scenario.stem, out / side / "cache")
-                   for side, binary in (("old", args.old), ("new", args.new))]
+        old_scenario = old_dir / scenario.name
+        if not old_scenario.exists():
+            print(f"{scenario.name}: NO OLD SCENARIO (no {scenario.name} in {old_dir})")
+            failed += 1
+            continue
+        reports = [run(binary, path, out / side / scenario.stem, out / side / "cache")
+                   for side, binary, path in (("old", args.old, old_scenario), ("new", args.new, scenario))]
         differences, added = [], []
         compare(reports[0], reports[1], "report", differences, added)
         status = "same" if not differences else f"DIFFERENT ({len(differences)})"
