@@ -109,8 +109,15 @@ def main():
             print(f"{scenario.name}: NO OLD SCENARIO (no {scenario.name} in {old_dir})")
             failed += 1
             continue
-        reports = [run(binary, path, out / side / scenario.stem, out / side / "cache")
-                   for side, binary, path in (("old", args.old, old_scenario), ("new", args.new, scenario))]
+        try:
+            reports = [run(binary, path, out / side / scenario.stem, out / side / "cache")
+                       for side, binary, path in (("old", args.old, old_scenario), ("new", args.new, scenario))]
+        except RuntimeError as e:
+            # Typically the old build rejecting a migrated file: give it the
+            # old files with --old-scenarios.
+            print(f"{scenario.name}: NO REPORT: {e}")
+            failed += 1
+            continue
         differences, added = [], []
         compare(reports[0], reports[1], "report", differences, added)
         status = "same" if not differences else f"DIFFERENT ({len(differences)})"
