@@ -213,11 +213,20 @@ std::string seeEffortNames() {
   return names;
 }
 
-/// Checks `p` against `field` and sets it on `r`; `reject` throws the
-/// InputError for `name`'s key and line. An old spelling (a flag as 0 or 1,
-/// an effort as its number 0 to 4) is named with the one to write instead.
+/// Throws the InputError for one parameter: its file, line and key path.
+struct ParamRejection {
+  const std::string& file;
+  int line;
+  std::string key;
+
+  [[noreturn]] void operator()(const std::string& message) const { throw twin::InputError(file, line, key, message); }
+};
+
+/// Checks `p` against `field` and sets it on `r`, or `reject`s it. An old
+/// spelling (a flag as 0 or 1, an effort as its number 0 to 4) is named with
+/// the one to write instead.
 void applyParam(const ParamField& field, const std::string& name, const twin::StepParam& p, R& r,
-                const std::function<void(const std::string&)>& reject) {
+                const ParamRejection& reject) {
   using Kind = twin::StepParam::Kind;
   switch (field.type) {
     case ParamField::Type::flag: {
@@ -265,9 +274,7 @@ planner::TaskRequest makeTaskRequest(const twin::Scenario& scenario, const twin:
   // make_accessible, pregrasp_rotate, place, hide, show and give have planners; other tasks take make_accessible's names.
   const auto& fields = fieldsOf(step.task);
   for (const auto& [name, param] : step.params) {
-    const auto reject = [&](const std::string& message) {
-      throw twin::InputError(scenario.source_path, param.line, where + name, message);
-    };
+    const ParamRejection reject{scenario.source_path, param.line, where + name};
     auto it = fields.find(name);
     if (it == fields.end()) {
       std::string known;

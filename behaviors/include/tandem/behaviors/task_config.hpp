@@ -9,8 +9,12 @@
 
 namespace tandem::behaviors {
 
-/// The request for step `index` (0-based). Throws twin::InputError naming
-/// the scenario file, the parameter's line and key for an unknown parameter
+/// The request for step `index` (0-based). Each parameter takes its natural
+/// spelling (scenarios/README.md): a number in SI units, `true` or `false`
+/// for a switch, a level name (`torso`) for hide's `effort`. Throws
+/// twin::InputError naming the scenario file, the parameter's line and key
+/// for an unknown parameter, a value of the wrong kind (an old numeric
+/// spelling gets the one to write: "got 0 (write use_visibility: false)")
 /// or a value out of range.
 [[nodiscard]] planner::TaskRequest makeTaskRequest(const twin::Scenario& scenario, std::size_t index);
 
