@@ -1,6 +1,6 @@
 #pragma once
 // Pieces of a step's JSON shared by report.json and the run journal
-// (private to tandem_behaviors). Formats in the README.
+// (private to tandem_behaviors). Formats in docs/report.md.
 #include <tandem/behaviors/run_report.hpp>
 
 #include <nlohmann/json.hpp>

@@ -144,8 +144,13 @@ TEST(PregraspInsertion, HandleFacingAwayFailsDirectlyAndTheInsertedRotationSaysW
   const PregraspInsertionReport& ins = *step.pregrasp_inserted;
   EXPECT_FALSE(ins.succeeded);
   // The direct plan emptied at the grasps of the kettle where it stands (the
-  // hierarchy's ik_pick stage, Fig. 6 block 2), not at a place or a path.
-  EXPECT_EQ(ins.why.rfind("direct grasping failed: every grasp of the kettle where it stands ", 0), 0u) << ins.why;
+  // hierarchy's ik_pick stage, Fig. 6 block 2), not at a place or a path, the
+  // same way at three effort levels: the cause is named once, led by them.
+  EXPECT_EQ(ins.why.rfind("direct grasping failed: at arm, torso and displacement effort: "
+                          "every grasp of the kettle where it stands ",
+                          0),
+            0u)
+      << ins.why;
   EXPECT_NE(ins.why.find("has no IK at the grasp"), std::string::npos) << ins.why;
   EXPECT_NE(ins.reason.find("unreachable handle"), std::string::npos) << ins.reason;
   EXPECT_EQ(step.reason.rfind("inserted pregrasp_rotate (direct grasping failed: ", 0), 0u) << step.reason;

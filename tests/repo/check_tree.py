@@ -19,7 +19,7 @@ import sys
 
 MAX_LINES = 500
 SOURCE_SUFFIXES = {".cpp", ".hpp", ".h", ".py", ".cmake", ".sh", ".proto"}
-# "issue 6", "issue #6", "issues 6 and 7": the word, then a number.
+# The word "issue" (or "issues"), an optional "#", then a number.
 TRACKER_REFERENCE = re.compile(r"\bissues?\s*#?\s*\d+", re.IGNORECASE)
 
 

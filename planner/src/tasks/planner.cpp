@@ -140,13 +140,7 @@ PlanResult Planner::plan(const TaskRequest& request, const twin::World& belief) 
     detail::PregraspContext ctx{request, *object,         knowledge(*object), motion,
                                 *model_, panda_ik_.get(), panda_ik_missing_,  options_.gripper};
     PlanResult result = detail::planPregraspRotate(ctx);
-    if (result.ok()) {
-      detail::annotatePlan(*result.plan, *object, knowledge(*object), nullptr);
-    } else if (!panda_ik_) {
-      result.status = PlanStatus::unavailable;  // it stopped first for want of the analytic IK
-    } else if (!belief.restingOn(object->name)) {
-      result.status = PlanStatus::precondition;  // then for an object not standing on a support
-    }
+    if (result.ok()) detail::annotatePlan(*result.plan, *object, knowledge(*object), nullptr);
     return result;
   }
   twin::HumanSpec human = *human_spec;

@@ -312,16 +312,20 @@ TurningRoute turnFirst(PregraspContext& ctx, HandleMotionSearch& search, const P
 PlanResult planPregraspRotate(PregraspContext& ctx) {
   PlanResult result;
   const auto t_start = Clock::now();
-  auto fail = [&](const std::string& why) {
+  auto fail = [&](const std::string& why, PlanStatus status = PlanStatus::infeasible) {
+    result.status = status;
     result.reason = why;
     result.total_ms = msSince(t_start);
     return result;
   };
-  if (!ctx.ik) return fail(ctx.ik_missing);
+  if (!ctx.ik) return fail(ctx.ik_missing, PlanStatus::unavailable);
 
   // The object stands on a support; its pivot is the vertical through its COM.
   const std::optional<twin::SupportTop> top = ctx.motion.checker.world().restingOn(ctx.object.name);
-  if (!top) return fail("'" + ctx.object.name + "' does not rest on a support, so it cannot be pivoted");
+  if (!top) {
+    return fail("'" + ctx.object.name + "' does not rest on a support, so it cannot be pivoted",
+                PlanStatus::precondition);
+  }
   const PivotFrames f = pivotFrames(ctx, *top);
 
   StageReport hs{"handle_grasps"};

@@ -1,5 +1,5 @@
 #pragma once
-// Writes a RunReport as DIR/report.json (format in the README) and a
+// Writes a RunReport as DIR/report.json (format in docs/report.md) and a
 // DIR/report.html page that shows each step's picture with its outcome.
 #include <tandem/behaviors/run_report.hpp>
 
