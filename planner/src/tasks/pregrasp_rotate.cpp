@@ -7,6 +7,7 @@
 // set it down, let go and withdraw. When no handle grasp can start the pivot
 // where the object stands, a turning grasp turns it first
 // (pregrasp_turning.hpp).
+#include "elapsed.hpp"
 #include "pregrasp_rotate_motion.hpp"
 #include "pregrasp_turning.hpp"
 
@@ -22,20 +23,6 @@
 namespace tandem::planner::detail {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-double degrees(double rad) { return rad * 180.0 / M_PI; }
-
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
 
 std::string describe(const StageReport& s) {
   std::ostringstream out;
@@ -300,7 +287,7 @@ TurningRoute turnFirst(PregraspContext& ctx, HandleMotionSearch& search, const P
       route.turns = std::move(*t.turns);
       route.turned = theta;
     } else if (route.why.empty()) {
-      route.why = "after turning " + fixed(degrees(theta), 1) +
+      route.why = "after turning " + degreesFixed(theta) +
                   " deg: " + (search.lastFailure() ? search.lastFailure()->sentence() : std::string());
     }
   }

@@ -2,6 +2,7 @@
 // actions, see pregrasp_rotate_motion.hpp: each IK point of the pivot exact,
 // its branch continuous; the lift-off checked at the posture.
 #include "pregrasp_rotate_motion.hpp"
+#include "elapsed.hpp"
 
 #include <tandem/planner/kinematics/dynamics.hpp>
 #include <tandem/planner/pregrasp/pivot_path.hpp>
@@ -14,20 +15,6 @@
 namespace tandem::planner::detail {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-double degrees(double rad) { return rad * 180.0 / M_PI; }
-
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
 
 /// One part of a posture's motion: its waypoints, or why it failed.
 struct MotionPart {
@@ -72,8 +59,8 @@ MotionPart planPivot(PregraspContext& ctx, const PivotFrames& f, const GraspingP
   if (!pivot.track.solved()) {
     const double at = pivot.angles.empty() ? target.object_angle : pivot.angles.back();
     stage.reject(std::string("pivot path broken: ") + toString(pivot.track.status));
-    return failed(false, "pivot path broken: " + pivot.track.reason + " (near " + fixed(degrees(at), 1) + " deg of a " +
-                             fixed(degrees(target.object_angle), 1) + " deg pivot)");
+    return failed(false, "pivot path broken: " + pivot.track.reason + " (near " + degreesFixed(at) + " deg of a " +
+                             degreesFixed(target.object_angle) + " deg pivot)");
   }
   ++stage.out;
   MotionPart out;

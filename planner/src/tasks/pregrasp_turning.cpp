@@ -2,6 +2,7 @@
 // the turns themselves (reach, turning pivot on the support, release and
 // withdraw), see pregrasp_turning.hpp.
 #include "pregrasp_turning.hpp"
+#include "elapsed.hpp"
 
 #include <tandem/planner/kinematics/ik_sweep.hpp>
 #include <tandem/planner/pregrasp/handle_grasps.hpp>
@@ -18,18 +19,6 @@
 namespace tandem::planner::detail {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-std::string degrees(double rad) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(1);
-  s << rad * 180.0 / M_PI;
-  return s.str();
-}
 
 /// q7 spacing of the IK starts tried for one turning grasp (rad), and how
 /// many of them (nearest the previous configuration first).
@@ -166,7 +155,7 @@ OneTurnResult planOneTurn(PregraspContext& ctx, const PivotFrames& f, const std:
         if (!pivot.track.solved()) {
           const double at = pivot.angles.empty() ? a0 : pivot.angles.back();
           st.pivot.reject(std::string("turning pivot broken: ") + toString(pivot.track.status));
-          note(2, "turning pivot broken at " + degrees(at) + " deg", pivot.track.reason);
+          note(2, "turning pivot broken at " + degreesFixed(at) + " deg", pivot.track.reason);
           continue;
         }
         ++st.pivot.out;
@@ -188,7 +177,7 @@ OneTurnResult planOneTurn(PregraspContext& ctx, const PivotFrames& f, const std:
         st.retreat.ms += msSince(t0);
         if (!retreat.solved()) {
           st.retreat.reject(std::string("no retreat: ") + toString(retreat.status));
-          note(3, "no retreat from the turning grasp at " + degrees(a1) + " deg", retreat.reason);
+          note(3, "no retreat from the turning grasp at " + degreesFixed(a1) + " deg", retreat.reason);
           continue;
         }
         ++st.retreat.out;
@@ -217,7 +206,7 @@ OneTurnResult planOneTurn(PregraspContext& ctx, const PivotFrames& f, const std:
   }
   if (depth == 0)
     fail = {"no turning grasp reachable",
-            "no IK solution can turn the object " + degrees(a0) + " → " + degrees(a1) + " deg"};
+            "no IK solution can turn the object " + degreesFixed(a0) + " → " + degreesFixed(a1) + " deg"};
   return result;
 }
 
@@ -289,7 +278,7 @@ TurnsResult planTurns(PregraspContext& ctx, const PivotFrames& f, const std::vec
     }
     const bool last = n == std::max<std::size_t>(P.max_turns, 1);
     if (last) {
-      result.why = fail.stage + " (turning " + degrees(target) + " deg in " + std::to_string(n) + " turn" +
+      result.why = fail.stage + " (turning " + degreesFixed(target) + " deg in " + std::to_string(n) + " turn" +
                    (n == 1 ? "" : "s") + ", turn " + std::to_string(failed_turn) + "): " + fail.detail;
     }
   }
