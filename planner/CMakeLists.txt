@@ -101,6 +101,7 @@ tandem_planner_module(tasks
     src/tasks/hide.cpp
     src/tasks/place.cpp
     src/tasks/make_accessible.cpp
+    src/tasks/settle_verdict.cpp
     src/tasks/pick_place_motion.cpp
     src/tasks/payload_margin.cpp
     src/tasks/pregrasp_rotate.cpp

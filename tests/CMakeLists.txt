@@ -47,6 +47,7 @@ tandem_add_test_suite(tandem_twin_tests
   twin/test_world_draw_list.cpp
   twin/test_world_rays.cpp
   twin/test_world_settle.cpp
+  twin/test_world_settle_judged.cpp
   twin/test_world_snapshots.cpp
   twin/test_world_state.cpp
 )
@@ -56,6 +57,7 @@ target_link_libraries(tandem_twin_tests PRIVATE tandem_twin)
 tandem_add_planner_test_suite(search
   planner/search/test_constraint_hierarchy.cpp
   planner/search/test_hierarchy_random_instances.cpp
+  planner/search/test_shared_cause.cpp
 )
 
 # --- planner/kinematics -------------------------------------------------------

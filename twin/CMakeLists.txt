@@ -28,6 +28,7 @@ tandem_add_module(twin
     src/scene.cpp
     src/urdf_loader.cpp
     src/world.cpp
+    src/world_settle.cpp
     src/world_build.cpp
     src/world_physical_hold.cpp
     src/world_query.cpp

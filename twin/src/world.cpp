@@ -379,43 +379,6 @@ std::optional<SupportTop> World::restingOn(const std::string& object, double tol
   return std::nullopt;
 }
 
-SettleReport World::settle(const SettleOptions& options) {
-  Impl& m = *impl_;
-  SettleReport report;
-  std::vector<Pose> start;
-  for (std::size_t i = 0; i < m.scene.objects.size(); ++i) {
-    start.push_back(objectPose(m.scene.objects[i].name));
-    m.bodies[static_cast<std::size_t>(m.object_bodies[i])].object->activate(true);
-  }
-  const double dt = m.options.time_step;
-  const int max_steps = static_cast<int>(std::ceil(options.max_time / dt));
-  const int min_steps = static_cast<int>(std::ceil(options.min_time / dt));
-  ++m.state_version;
-  for (int step = 1; step <= max_steps; ++step) {
-    m.world->stepSimulation(dt, 0, dt);
-    report.simulated_time = step * dt;
-    if (step < min_steps) continue;
-    bool rest = true;
-    for (std::size_t i = 0; i < m.scene.objects.size() && rest; ++i) {
-      if (m.held && *m.held == static_cast<int>(i)) continue;
-      const auto* rb = btRigidBody::upcast(m.bodies[static_cast<std::size_t>(m.object_bodies[i])].object);
-      rest = rb->getLinearVelocity().length() < options.linear_speed_tol &&
-             rb->getAngularVelocity().length() < options.angular_speed_tol;
-    }
-    if (rest) {
-      report.at_rest = true;
-      break;
-    }
-  }
-  for (std::size_t i = 0; i < m.scene.objects.size(); ++i) {
-    const std::string& name = m.scene.objects[i].name;
-    const Pose now = objectPose(name);
-    report.displacement[name] = (now.translation() - start[i].translation()).norm();
-    report.rotation[name] = Eigen::AngleAxisd(start[i].linear().transpose() * now.linear()).angle();
-  }
-  return report;
-}
-
 Snapshot World::snapshot() const {
   Snapshot s;
   s.joints = impl_->q;

@@ -14,6 +14,7 @@
 // is the least-effort, least-stretch one.
 #include "human_maps.hpp"
 #include "placement_search.hpp"
+#include "settle_verdict.hpp"
 #include "support_places.hpp"
 #include "task_search.hpp"
 #include "tasks.hpp"
@@ -141,6 +142,7 @@ class AccessSearch {
     // max_settle_motion. After the IK, before the remaining paths (Fig. 6).
     Stage<AccessCandidate> settle = namedStage<AccessCandidate>("settle", StageKind::filter);
     settle.check = [this](const AccessCandidate& c, std::size_t) { return checkSettle(c); };
+    settle.shared_cause = [this]() { return restlessWhereItStands(world_, ctx_.object.name); };
     settle.expensive = true;
     settle.subject = "placement of the " + obj + " accessible with '{level}' effort";
     t.stages.push_back(settle);
@@ -271,30 +273,14 @@ class AccessSearch {
     return "is beyond max_triplets (" + std::to_string(P_.max_triplets) + " poses kept at this effort)";
   }
 
-  // Grasps GL with IK and collision at the pick (Fig. 6 block 2), planned
-  // once across the levels; the first max_grasps that succeed, in grasp order.
   // The object released at its pose (the robot where the plan starts, every
-  // other object where it is), the world stepped until everything rests;
-  // memoized per ⟨place, orientation⟩, the world restored after.
+  // other object where it is), settled with the bodies it touches;
+  // memoized per <place, orientation>, the world restored after.
   Rejection checkSettle(const AccessCandidate& c) {
     const std::pair<int, int> k{c.place, c.orientation};
     auto it = settles_.find(k);
     if (it == settles_.end()) {
-      Rejection why;
-      {
-        WorldGuard guard(world_);
-        world_.setObjectPose(ctx_.object.name, pose(c));
-        const twin::SettleReport r = world_.settle();
-        const auto moved = r.displacement.find(ctx_.object.name);
-        const double d = moved == r.displacement.end() ? 0.0 : moved->second;
-        if (!r.at_rest) {
-          why = "does not come to rest when released (physics settle)";
-        } else if (d > P_.max_settle_motion) {
-          why = "moves " + centimetresText(d) + " when released (physics settle, limit " +
-                centimetresText(P_.max_settle_motion) + ")";
-        }
-      }
-      it = settles_.emplace(k, std::move(why)).first;
+      it = settles_.emplace(k, settleRejection(world_, ctx_.object.name, pose(c), P_.max_settle_motion)).first;
     }
     return it->second;
   }

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -51,13 +52,26 @@ struct SettleOptions {
   double min_time{0.25};           ///< s simulated before rest is tested
   double linear_speed_tol{2e-3};   ///< m/s: below this an object is at rest
   double angular_speed_tol{2e-2};  ///< rad/s
+  /// The objects whose rest is judged; empty = every object. With names, the
+  /// other objects stay frozen (asleep) unless a judged one touches them,
+  /// directly or through a chain of touching objects: then they wake, move
+  /// and are judged too. So one restless body elsewhere in the scene cannot
+  /// hold the settle to max_time, and the cost is that of the bodies in
+  /// contact, not of the whole scene.
+  std::vector<std::string> judge{};
 };
 
 struct SettleReport {
-  bool at_rest{false};
+  bool at_rest{false};                         ///< every judged object rested before max_time
   double simulated_time{0.0};                  ///< s
   std::map<std::string, double> displacement;  ///< object → m moved during the settle
   std::map<std::string, double> rotation;      ///< object → rad turned during the settle
+  /// The objects judged: SettleOptions::judge and every object woken by
+  /// touching them (all objects but the held one when judge is empty).
+  std::vector<std::string> judged;
+  /// The judged objects still faster than the tolerances at the end, in
+  /// scene order; empty when at_rest.
+  std::vector<std::string> moving;
 };
 
 /// How a held object is driven by physics while it also touches a support
@@ -182,7 +196,8 @@ class World {
 
   // --- physics -----------------------------------------------------------
   /// Steps the dynamics (objects free, the held object follows its link)
-  /// until every object is at rest or max_time passes.
+  /// until every judged object (SettleOptions::judge) is at rest or max_time
+  /// passes. Throws std::invalid_argument for an unknown name in judge.
   SettleReport settle(const SettleOptions& options = {});
 
   /// Switches the held object from rigid attachment to physics: it becomes

@@ -17,7 +17,7 @@ class SearchEngine {
   /// Throws std::invalid_argument on a misused task (validateTask()).
   /// `task` and `options` must outlive the engine.
   SearchEngine(const Task<C>& task, const SearchOptions<C>& options)
-      : task_(task), options_(options), relaxed_(task.stages.size(), false) {
+      : task_(task), options_(options), relaxed_(task.stages.size(), false), shared_causes_(task.stages.size()) {
     validate(task, options);
     report_.stages = freshStages();
   }
@@ -40,9 +40,18 @@ class SearchEngine {
   }
 
   /// Filter `s` on one candidate, timed and counted at the current level.
+  /// After the filter's first rejection its shared cause, if any, is asked;
+  /// once that names one, it rejects every later candidate.
   bool passes(std::size_t s, const C& candidate, std::size_t level) {
     const auto t0 = Clock::now();
-    const Rejection why = task_.stages[s].check(candidate, level);
+    const Stage<C>& stage = task_.stages[s];
+    SharedCause& shared = shared_causes_[s];
+    const bool checked = !shared.reason;
+    Rejection why = checked ? stage.check(candidate, level) : shared.reason;
+    if (why && stage.shared_cause && !shared.asked) {
+      shared.asked = true;
+      if (const Rejection cause = stage.shared_cause()) shared.reason = "stops early: " + *cause;
+    }
     StageReport& r = level_stages_[s];
     r.ms += msSince(t0);
     r.in += 1;
@@ -51,7 +60,7 @@ class SearchEngine {
     } else {
       r.out += 1;
     }
-    if (task_.stages[s].expensive) ++report_.expensive_checks;
+    if (stage.expensive && checked) ++report_.expensive_checks;
     return !why;
   }
 
@@ -130,9 +139,16 @@ class SearchEngine {
     return feasible[chosen];
   }
 
+  // A filter's shared cause: asked yet, and what it named.
+  struct SharedCause {
+    bool asked{false};
+    Rejection reason;
+  };
+
   const Task<C>& task_;
   const SearchOptions<C>& options_;
   std::vector<bool> relaxed_;
+  std::vector<SharedCause> shared_causes_;
   HierarchyReport report_;
   std::vector<StageReport> level_stages_;
 };

@@ -53,6 +53,14 @@ struct Stage {
   std::string subject;
   /// A generator's rejection reason when it yields nothing for a parent.
   std::string when_empty{"yields no candidate"};
+  /// Filters only, optional: a cause that would reject every candidate of
+  /// this filter, whatever the candidate (e.g. the object, released where it
+  /// stands, never comes to rest). Asked once per search, right after the
+  /// filter's first rejection; when it names a cause, every later candidate
+  /// reaching the filter is rejected with "stops early: <cause>" without
+  /// running `check`, so a hopeless stage costs one check, not all of them.
+  /// Pure, like `check`.
+  std::function<Rejection()> shared_cause{};
 };
 
 template <class C>
