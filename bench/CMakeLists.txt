@@ -1,5 +1,6 @@
 find_package(benchmark REQUIRED)
 add_executable(tandem_bench
+  bench_clutter.cpp
   bench_constraint_hierarchy.cpp
   bench_dynamics.cpp
   bench_expectations.cpp
