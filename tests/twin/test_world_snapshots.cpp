@@ -79,6 +79,25 @@ TEST(WorldTest, CloneCopiesTheStateAndIsIndependent) {
   EXPECT_NEAR(world.linkPose("panda_link1").linear()(1, 0), std::sin(0.2), 1e-12);
 }
 
+TEST(WorldTest, CloneSharesGeometryAndOutlivesItsSource) {
+  // The clone shares the source's collision shapes and hulls (they never
+  // change): it must answer every query as the source does, and keep working
+  // when the source is gone.
+  auto source = std::make_unique<World>(tandem_test::demoScenario().scene);
+  source->setObjectPose("mug", makePose({0.40, -0.32, 0.80}));
+  const std::unique_ptr<World> copy = source->clone();
+  EXPECT_EQ(copy->supportTops().size(), source->supportTops().size());
+  EXPECT_DOUBLE_EQ(copy->objectBottomZ("mug"), source->objectBottomZ("mug"));
+  EXPECT_EQ(copy->drawList().size(), source->drawList().size());
+  const double gap = source->distance("object/mug", "support/table");
+  EXPECT_NEAR(gap, source->objectBottomZ("mug") - 0.74, 2e-3);  // 1 mm collision margin
+  source.reset();
+  EXPECT_DOUBLE_EQ(copy->distance("object/mug", "support/table"), gap);
+  const SettleReport r = copy->settle();
+  EXPECT_TRUE(r.at_rest);
+  EXPECT_TRUE(copy->restingOn("mug").has_value());
+}
+
 TEST(WorldTest, SyncAppliesJointsObjectsHumansAndTheHeldObject) {
   World world(tandem_test::demoScenario().scene);
   Observation obs;

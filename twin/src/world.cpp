@@ -182,8 +182,10 @@ World::~World() = default;
 World::World(World&&) noexcept = default;
 World& World::operator=(World&&) noexcept = default;
 
+World::World(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
 std::unique_ptr<World> World::clone() const {
-  auto copy = std::make_unique<World>(impl_->scene, impl_->options);
+  std::unique_ptr<World> copy(new World(std::make_unique<Impl>(impl_->scene, impl_->options, impl_.get())));
   copy->restore(snapshot());
   return copy;
 }

@@ -40,7 +40,7 @@ DrawItem drawItemFor(const Geometry& g, const Pose& X, std::uint32_t id, std::st
 
 }  // namespace
 
-World::Impl::Impl(const Scene& s, const WorldOptions& o) : scene(s), options(o) {
+World::Impl::Impl(const Scene& s, const WorldOptions& o, const Impl* from) : scene(s), options(o), source(from) {
   if (!scene.robot.description) {
     throw std::invalid_argument("World: the scene's robot has no description (load its URDF first)");
   }
@@ -55,6 +55,17 @@ World::Impl::Impl(const Scene& s, const WorldOptions& o) : scene(s), options(o) 
   buildObjects();
   buildHumans();
   buildRobot();
+  source = nullptr;
+}
+
+btCollisionShape* World::Impl::nextShape(const std::function<std::unique_ptr<btCollisionShape>()>& make) {
+  const std::size_t k = shapes.size();
+  if (source && k < source->shapes.size()) {
+    shapes.push_back(source->shapes[k]);
+  } else {
+    shapes.push_back(make());
+  }
+  return shapes.back().get();
 }
 
 World::Impl::~Impl() {
@@ -106,44 +117,46 @@ int World::Impl::addBody(std::string name, BodyKind kind, int index, btCollision
 }
 
 btCollisionShape* World::Impl::makeShape(const Geometry& g) {
-  const Shape& s = g.shape;
-  std::unique_ptr<btCollisionShape> shape;
-  switch (s.kind) {
-    case Shape::Kind::box: shape = std::make_unique<btBoxShape>(detail::toBt(0.5 * s.box_size)); break;
-    case Shape::Kind::cylinder:
-      shape = std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, 0.5 * s.length));
-      break;
-    case Shape::Kind::sphere: shape = std::make_unique<btSphereShape>(s.radius); break;
-    case Shape::Kind::mesh: {
-      auto hull = std::make_unique<btConvexHullShape>();
-      for (const auto& v : scaledVertices(s)) hull->addPoint(detail::toBt(v), false);
-      hull->recalcLocalAabb();
-      hull->optimizeConvexHull();
-      shape = std::move(hull);
-      break;
+  return nextShape([&g]() {
+    const Shape& s = g.shape;
+    std::unique_ptr<btCollisionShape> shape;
+    switch (s.kind) {
+      case Shape::Kind::box: shape = std::make_unique<btBoxShape>(detail::toBt(0.5 * s.box_size)); break;
+      case Shape::Kind::cylinder:
+        shape = std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, 0.5 * s.length));
+        break;
+      case Shape::Kind::sphere: shape = std::make_unique<btSphereShape>(s.radius); break;
+      case Shape::Kind::mesh: {
+        auto hull = std::make_unique<btConvexHullShape>();
+        for (const auto& v : scaledVertices(s)) hull->addPoint(detail::toBt(v), false);
+        hull->recalcLocalAabb();
+        hull->optimizeConvexHull();
+        shape = std::move(hull);
+        break;
+      }
     }
-  }
-  // Boxes and cylinders keep their outer size but round their edges by the
-  // margin (up to 4 cm by default, which tipped objects off table edges):
-  // keep that to a millimetre too. A sphere's margin is its radius.
-  if (s.kind != Shape::Kind::sphere) shape->setMargin(std::min<btScalar>(shape->getMargin(), kShapeMargin));
-  btCollisionShape* raw = shape.get();
-  shapes.push_back(std::move(shape));
-  return raw;
+    // Boxes and cylinders keep their outer size but round their edges by the
+    // margin (up to 4 cm by default, which tipped objects off table edges):
+    // keep that to a millimetre too. A sphere's margin is its radius.
+    if (s.kind != Shape::Kind::sphere) shape->setMargin(std::min<btScalar>(shape->getMargin(), kShapeMargin));
+    return shape;
+  });
 }
 
 btCollisionShape* World::Impl::makeCompound(const std::vector<Geometry>& parts) {
-  auto compound = std::make_unique<btCompoundShape>();
-  for (const auto& g : parts) compound->addChildShape(detail::toBt(g.origin), makeShape(g));
-  btCollisionShape* raw = compound.get();
-  shapes.push_back(std::move(compound));
-  return raw;
+  std::vector<btCollisionShape*> children;
+  children.reserve(parts.size());
+  for (const auto& g : parts) children.push_back(makeShape(g));
+  return nextShape([&]() {
+    auto compound = std::make_unique<btCompoundShape>();
+    for (std::size_t k = 0; k < parts.size(); ++k) compound->addChildShape(detail::toBt(parts[k].origin), children[k]);
+    return compound;
+  });
 }
 
 void World::Impl::buildFloor() {
-  auto plane = std::make_unique<btBoxShape>(btVector3(kFloorHalfSize, kFloorHalfSize, 0.05));
-  btCollisionShape* raw = plane.get();
-  shapes.push_back(std::move(plane));
+  btCollisionShape* raw =
+      nextShape([]() { return std::make_unique<btBoxShape>(btVector3(kFloorHalfSize, kFloorHalfSize, 0.05)); });
   const int body = addBody("floor", BodyKind::floor, 0, raw, Pose::Identity(), 0.0, Eigen::Vector3d::Zero());
   Pose X = Pose::Identity();
   X.translation().z() = -0.05;
@@ -151,6 +164,7 @@ void World::Impl::buildFloor() {
 }
 
 void World::Impl::buildSupports() {
+  if (source) support_tops = source->support_tops;
   for (std::size_t i = 0; i < scene.supports.size(); ++i) {
     const SupportSpec& sup = scene.supports[i];
     btCollisionShape* shape = makeCompound({sup.geometry});
@@ -159,6 +173,10 @@ void World::Impl::buildSupports() {
     placeBody(body, sup.pose);
     support_bodies.push_back(body);
 
+    if (source) {  // the same support: its draw item and tops are the source's
+      support_visuals.push_back(source->support_visuals[i]);
+      continue;
+    }
     const DrawItem item =
         drawItemFor(sup.geometry, sup.pose * sup.geometry.origin, supportDrawId(i), supportBody(sup.name));
     support_visuals.push_back(item);
@@ -181,23 +199,25 @@ void World::Impl::buildObjects() {
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const ObjectSpec& obj = scene.objects[i];
     if (!obj.mesh || obj.mesh->empty()) { throw std::invalid_argument("World: object '" + obj.name + "' has no mesh"); }
-    const ConvexHull hull = computeConvexHull(obj.mesh->vertices);
+    std::vector<Eigen::Vector3d> hull_points =
+        source ? source->object_hull_points[i] : computeConvexHull(obj.mesh->vertices).vertices;
     // The Bullet body frame is at the centre of mass; the hull sits at −com in it.
-    auto shape = std::make_unique<btConvexHullShape>();
-    for (const auto& v : hull.vertices) shape->addPoint(detail::toBt(v - obj.com), false);
-    shape->recalcLocalAabb();
-    shape->setMargin(kShapeMargin);
+    btCollisionShape* raw = nextShape([&]() {
+      auto shape = std::make_unique<btConvexHullShape>();
+      for (const auto& v : hull_points) shape->addPoint(detail::toBt(v - obj.com), false);
+      shape->recalcLocalAabb();
+      shape->setMargin(kShapeMargin);
+      return shape;
+    });
     btVector3 inertia(0, 0, 0);
-    shape->calculateLocalInertia(obj.mass, inertia);
-    btCollisionShape* raw = shape.get();
-    shapes.push_back(std::move(shape));
+    raw->calculateLocalInertia(obj.mass, inertia);
     Pose X_object_com = Pose::Identity();
     X_object_com.translation() = obj.com;
     const int body = addBody(objectBody(obj.name), BodyKind::object, static_cast<int>(i), raw, X_object_com, obj.mass,
                              detail::fromBt(inertia));
     placeBody(body, obj.pose);
     object_bodies.push_back(body);
-    object_hull_points.push_back(hull.vertices);
+    object_hull_points.push_back(std::move(hull_points));
     object_meshes.push_back(obj.mesh);
   }
 }
@@ -211,6 +231,10 @@ void World::Impl::buildHumans() {
     placeBody(body, h.pose);
     human_bodies.push_back(body);
     human_poses.push_back(h.pose);
+    if (source) {
+      human_visuals.push_back(source->human_visuals[i]);
+      continue;
+    }
     std::vector<DrawItem> visuals;
     for (const auto& g : parts) visuals.push_back(drawItemFor(g, g.origin, humanDrawId(i), humanBody(h.name)));
     human_visuals.push_back(std::move(visuals));
@@ -233,7 +257,12 @@ void World::Impl::buildRobot() {
       link_body[link.name] = lb.body;
     }
     const std::vector<Geometry>& visuals = link.visuals.empty() ? link.collisions : link.visuals;
-    for (const auto& g : visuals) lb.visuals.push_back(drawItemFor(g, g.origin, robotDrawId(i), robotBody(link.name)));
+    if (source) {
+      lb.visuals = source->links[i].visuals;
+    } else {
+      for (const auto& g : visuals)
+        lb.visuals.push_back(drawItemFor(g, g.origin, robotDrawId(i), robotBody(link.name)));
+    }
     links.push_back(std::move(lb));
   }
 

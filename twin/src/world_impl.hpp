@@ -6,6 +6,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <functional>
 #include <memory>
 #include <set>
 #include <string>
@@ -41,7 +42,9 @@ struct World::Impl {
   std::unique_ptr<btSequentialImpulseConstraintSolver> solver;
   std::unique_ptr<btDiscreteDynamicsWorld> world;
 
-  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  /// Every collision shape, in build order. Shapes never change once built,
+  /// so a clone shares its source's (World::clone builds no hull again).
+  std::vector<std::shared_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btCollisionObject>> collision_objects;
   std::vector<BodyRecord> bodies;
 
@@ -80,10 +83,16 @@ struct World::Impl {
   /// changed, physics stepped), so RobotCollisionQuery knows when to rebuild.
   std::uint64_t state_version{0};
 
-  Impl(const Scene& s, const WorldOptions& o);
+  /// `source`: a world of the same scene whose built geometry (shapes,
+  /// hulls, support tops, draw items) is shared instead of built again; only
+  /// read during construction.
+  Impl(const Scene& s, const WorldOptions& o, const Impl* source = nullptr);
   ~Impl();
 
   // construction (world_build.cpp)
+  const Impl* source{nullptr};  // set only while the constructor runs
+  /// The next shape in build order: the source's, or `make()` when there is none.
+  btCollisionShape* nextShape(const std::function<std::unique_ptr<btCollisionShape>()>& make);
   int addBody(std::string name, BodyKind kind, int index, btCollisionShape* shape, const Pose& X_body_shape,
               double mass, const Eigen::Vector3d& inertia_diag);
   btCollisionShape* makeShape(const Geometry& g);

@@ -48,6 +48,7 @@ struct RobotCollisionQuery::Impl {
   std::vector<QueryBody> bodies;                 ///< robot links first, then the held object, then static bodies
   std::size_t robot_count{0};                    ///< moving bodies: robot links (+ held object)
   std::vector<std::pair<int, int>> pairs;        ///< into bodies
+  std::size_t last_hit{0};                       ///< index into pairs of the last pair inCollision found
   std::vector<std::pair<int, int>> robot_pairs;  ///< robot-link pairs World checks, for allSelfContacts
   std::vector<int> link_of_robot_body;           ///< bodies[i] (i < robot link count) → link index
   /// Conservative small hulls standing in for the held object's large ones.
@@ -267,8 +268,19 @@ const RobotCollisionQuerySpec& RobotCollisionQuery::spec() const { return impl_-
 bool RobotCollisionQuery::inCollision(const Eigen::VectorXd& q) {
   Impl& m = *impl_;
   m.update(q);
-  for (const auto& [a, b] : m.pairs) {
-    if (m.bodiesCollide(m.bodies[static_cast<std::size_t>(a)], m.bodies[static_cast<std::size_t>(b)])) return true;
+  // The pair that collided last is tried first: along a path or in a
+  // sampler's neighbourhood the same link tends to hit the same body, so a
+  // colliding state usually costs one narrowphase test, not a scan.
+  auto collides = [&m](std::size_t k) {
+    const auto& [a, b] = m.pairs[k];
+    return m.bodiesCollide(m.bodies[static_cast<std::size_t>(a)], m.bodies[static_cast<std::size_t>(b)]);
+  };
+  if (m.last_hit < m.pairs.size() && collides(m.last_hit)) return true;
+  for (std::size_t k = 0; k < m.pairs.size(); ++k) {
+    if (k != m.last_hit && collides(k)) {
+      m.last_hit = k;
+      return true;
+    }
   }
   return false;
 }

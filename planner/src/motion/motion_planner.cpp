@@ -32,6 +32,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <random>
 
 namespace tandem::planner {
@@ -105,20 +106,49 @@ class SeededSampler : public ob::StateSampler {
   std::mt19937_64 gen_;
 };
 
-/// Checks k = 1 … steps along a → b (a is assumed valid), at most `resolution`
-/// apart in every joint. Returns the last valid fraction through `last`.
+// The steps 1..steps of a line in an order that halves the gaps: the end,
+// the middle, the quarters, ... (as OMPL's DiscreteMotionValidator). A
+// collision in a long line is found after a few checks, not after every
+// state before it; a valid line checks the same states either way.
+std::vector<int> bisectionOrder(int steps) {
+  std::vector<int> order{steps};
+  order.reserve(static_cast<std::size_t>(steps));
+  std::deque<std::pair<int, int>> gaps{{0, steps}};  // open intervals (lo, hi) of unchecked steps
+  while (!gaps.empty()) {
+    const auto [lo, hi] = gaps.front();
+    gaps.pop_front();
+    if (hi - lo < 2) continue;
+    const int mid = lo + (hi - lo) / 2;
+    order.push_back(mid);
+    gaps.emplace_back(lo, mid);
+    gaps.emplace_back(mid, hi);
+  }
+  return order;
+}
+
+/// Whether every state a + t (b − a), t = k / steps, k = 1..steps, is valid
+/// (a is assumed valid), steps = ceil(max |b − a| / resolution), so states
+/// are at most `resolution` apart in every joint. With `last`, the states run in
+/// order from a and *last gets the t of the last valid one (the caller
+/// needs the first invalid); without, they run in bisection order.
 bool lineValid(const Validity& v, const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution,
                double* last = nullptr) {
   const double span = (b - a).cwiseAbs().maxCoeff();
   const int steps = std::max(1, static_cast<int>(std::ceil(span / resolution)));
+  if (!last) {
+    for (const int k : bisectionOrder(steps)) {
+      if (!v(a + (static_cast<double>(k) / steps) * (b - a))) return false;
+    }
+    return true;
+  }
   for (int k = 1; k <= steps; ++k) {
     const double t = static_cast<double>(k) / steps;
     if (!v(a + t * (b - a))) {
-      if (last) *last = static_cast<double>(k - 1) / steps;
+      *last = static_cast<double>(k - 1) / steps;
       return false;
     }
   }
-  if (last) *last = 1.0;
+  *last = 1.0;
   return true;
 }
 

@@ -167,3 +167,24 @@ TEST(MotionPlanner, PathWithAHeldObjectAvoidsTheTableWithTheObject) {
   ASSERT_TRUE(r.solved()) << r.reason;
   EXPECT_TRUE(denselyValid(valid, r.path, 1e-3));
 }
+
+namespace {
+
+// A blocked straight line is found blocked after a few checks wherever the
+// obstacle lies (the checks halve the gaps, not run from the start), and a
+// free one still checks every state at the resolution.
+TEST(MotionPlanner, LineChecksFindAFarObstacleAfterAFewStates) {
+  const tp::StateValidity wall_near_goal = [](const Eigen::VectorXd& q) { return !(q[0] > 0.90 && q[0] < 0.95); };
+  std::vector<Eigen::VectorXd> path{v2(0, 0), v2(0.5, 0.01), v2(1.0, 0)};  // 100 steps of 0.01 from end to end
+  const std::size_t blocked = tp::shortcutPath(wall_near_goal, path, 0.01, 0, 1);
+  // Greedy reduction tries 0 → 2 (blocked at 0.90…0.95) and keeps the path;
+  // the segments of the path itself are not checked again.
+  EXPECT_EQ(path.size(), 3u);
+  EXPECT_EQ(blocked, 16u);  // 100, 50, 25, 75, … 87, 6, 18, … 81, 93: blocked; checked from the start: 91
+  std::vector<Eigen::VectorXd> free_path{v2(0, 0), v2(0.5, 0.01), v2(1.0, 0)};
+  const std::size_t free = tp::shortcutPath([](const Eigen::VectorXd&) { return true; }, free_path, 0.01, 0, 1);
+  EXPECT_EQ(free_path.size(), 2u);
+  EXPECT_EQ(free, 100u);  // 0 → 2 valid: every one of its 100 states checked
+}
+
+}  // namespace

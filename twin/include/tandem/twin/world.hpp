@@ -136,6 +136,8 @@ class World {
   World& operator=(World&&) noexcept;
 
   /// An independent world with the same scene and state (use one per thread).
+  /// It shares the source's collision shapes, hulls and draw meshes, which
+  /// never change, so cloning costs the bodies, not the geometry.
   [[nodiscard]] std::unique_ptr<World> clone() const;
 
   [[nodiscard]] const Scene& scene() const;
@@ -233,6 +235,7 @@ class World {
 
  private:
   friend class RobotCollisionQuery;
+  explicit World(std::unique_ptr<Impl> impl);  // clone(): geometry shared with the source
   std::unique_ptr<Impl> impl_;
 };
 
