@@ -8,6 +8,8 @@
 #include <tandem/twin/input_error.hpp>
 #include <tandem/twin/loaders.hpp>
 #include <tandem/twin/renderer.hpp>
+#include <tandem/twin/scene_checks.hpp>
+#include <tandem/twin/world.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -24,6 +26,25 @@ std::string viewerOf(const twin::Scenario& s, const twin::StepSpec& step) {
   return s.scene.humans.empty() ? "" : s.scene.humans.front().name;
 }
 
+/// Checks the scenario's initial scene (twin::checkScene) on a world of its
+/// own. Throws twin::InputError naming the file, the key and every error on
+/// one line; prints each warning on stderr and returns them, for the report.
+std::vector<std::string> checkInitialScene(const twin::Scenario& scenario, const std::string& scenario_path) {
+  const twin::World world(scenario.scene);
+  const twin::SceneCheckReport check = twin::checkScene(world);
+  if (!check.errors.empty()) {
+    std::string message = check.errors.front().message;
+    for (std::size_t i = 1; i < check.errors.size(); ++i) message += "; " + check.errors[i].message;
+    throw twin::InputError(scenario_path, 0, check.errors.front().key, message);
+  }
+  std::vector<std::string> warnings;
+  for (const auto& w : check.warnings) {
+    std::fprintf(stderr, "tandem: warning: %s: %s: %s\n", scenario_path.c_str(), w.key.c_str(), w.message.c_str());
+    warnings.push_back(w.message);
+  }
+  return warnings;
+}
+
 }  // namespace
 
 behaviors::RunReport runScenario(const twin::Scenario& scenario, const std::string& scenario_path,
@@ -38,6 +59,8 @@ behaviors::RunReport runScenario(const twin::Scenario& scenario, const std::stri
       options.planner.knowledge_cache_directory = dir;
   }
   behaviors::Sequencer sequencer(scenario, *driver, options);  // validates every step before anything moves
+  // Then the initial scene, before anything is written: an interpenetration is bad input.
+  const std::vector<std::string> scene_warnings = checkInitialScene(scenario, scenario_path);
 
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
@@ -114,6 +137,7 @@ behaviors::RunReport runScenario(const twin::Scenario& scenario, const std::stri
 
   behaviors::RunReport report =
       sequencer.run(behaviors::journaled(*session.journal, session.run, callbacks), session.resume);
+  report.warnings = scene_warnings;
   session.journal->finishRun(session.run, report.success);
   behaviors::writeReport(out_dir, report);
   return report;

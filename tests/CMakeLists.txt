@@ -39,6 +39,8 @@ tandem_add_test_suite(tandem_twin_tests
   twin/test_renderer_count.cpp
   twin/test_renderer_count_culling.cpp
   twin/test_robot_description.cpp
+  twin/test_scene_checks.cpp
+  twin/test_scene_checks_arms.cpp
   twin/test_scenario_loader.cpp
   twin/test_urdf_loader.cpp
   twin/test_world_attach.cpp

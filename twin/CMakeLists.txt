@@ -26,6 +26,9 @@ tandem_add_module(twin
     src/scenario_loader_scene.cpp
     src/scenario_loader_sequence.cpp
     src/scene.cpp
+    src/scene_checks.cpp
+    src/scene_checks_people.cpp
+    src/scene_checks_tool.cpp
     src/urdf_loader.cpp
     src/world.cpp
     src/world_settle.cpp

@@ -111,6 +111,7 @@ json reportToJson(const RunReport& r) {
   for (const auto& e : r.expectations) {
     j["expectations"].push_back({{"object", e.object}, {"check", e.check}, {"passed", e.passed}, {"detail", e.detail}});
   }
+  j["warnings"] = r.warnings;
   return j;
 }
 
@@ -136,6 +137,7 @@ std::string reportHtml(const RunReport& r) {
        "width:480px}</style></head><body>";
   h << "<h1>" << escapeHtml(r.scenario) << "</h1><p>seed " << r.seed << " — run "
     << (r.success ? "succeeded" : "failed") << ", expectations " << (r.expectations_met ? "met" : "not met") << "</p>";
+  for (const auto& w : r.warnings) h << "<p class=\"warning\">warning: " << escapeHtml(w) << "</p>";
   for (const auto& s : r.steps) {
     h << "<h2>Step " << s.index << ": " << escapeHtml(s.task) << " " << escapeHtml(s.object) << " <span class=\""
       << toString(s.status) << "\">" << toString(s.status) << "</span></h2>";

@@ -47,13 +47,49 @@ set_tests_properties(cli.test_bad_input.no_path PROPERTIES PASS_REGULAR_EXPRESSI
 # partial output. One test per file of test data (data, not sources, so a
 # glob is fine here).
 file(GLOB bad_scenarios CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/scenarios/bad/*.yaml
-                                          ${CMAKE_CURRENT_SOURCE_DIR}/data/scenarios/bad_cli/*.yaml)
+                                          ${CMAKE_CURRENT_SOURCE_DIR}/data/scenarios/bad_cli/*.yaml
+                                          ${CMAKE_CURRENT_SOURCE_DIR}/data/scenarios/bad_scene/*.yaml)
 foreach(bad IN LISTS bad_scenarios)
   get_filename_component(bad_name ${bad} NAME_WE)
   add_test(NAME cli.bad_input.${bad_name}
            COMMAND ${CMAKE_COMMAND} -DTANDEM=$<TARGET_FILE:tandem> -DFILE=${bad}
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_bad/${bad_name}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_bad_input.cmake)
+endforeach()
+# The checks of the initial scene (scenarios/README.md): an interpenetration
+# is bad input for `tandem run` and `tandem test`, its message naming both
+# bodies and the depth (the bad_scene files are in the glob above too: one
+# line, no report); the warnings reach stderr and report.json's `warnings`.
+# Depths are on the twin's collision shapes, where mesh hulls carry a 1 mm
+# margin (twin/include/tandem/twin/scene_checks.hpp): the mug 1.5 cm into the
+# table reads 1.6 cm, the box mesh 4 cm into it 4.1 cm.
+foreach(case IN ITEMS "object_in_table|objects.0..pose: object .mug. penetrates support .table. by 1\\.6 cm"
+                      "support_in_table|supports.0..pose: support .table. penetrates support .box. by 4\\.1 cm"
+                      "robot_in_shelf|robot.joints: robot link .panda_leftfinger. penetrates support .shelf. by 3\\.2 cm at the initial configuration")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 case_name)
+  list(GET parts 1 match)
+  set(file ${CMAKE_CURRENT_SOURCE_DIR}/data/scenarios/bad_scene/${case_name}.yaml)
+  add_test(NAME cli.scene_check.${case_name}.run
+           COMMAND ${CMAKE_COMMAND} -DTANDEM=$<TARGET_FILE:tandem> -DCODE=2 "-DMATCH=${case_name}.yaml: ${match}"
+                   "-DARGS=run;${file};--out;${CMAKE_CURRENT_BINARY_DIR}/cli_bad/scene_${case_name};--no-images"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_exit.cmake)
+  add_test(NAME cli.scene_check.${case_name}.test
+           COMMAND ${CMAKE_COMMAND} -DTANDEM=$<TARGET_FILE:tandem> -DCODE=2 "-DMATCH=${case_name}.yaml: ${match}"
+                   "-DARGS=test;${file}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_exit.cmake)
+endforeach()
+# The warning scenarios use the UR5, whose pregrasp_rotate step fails at once
+# (it needs a Panda-class arm), so each run takes a fraction of a second.
+foreach(case IN ITEMS "floating_kettle|2|object .kettle. rests on nothing: 3\\.1 cm above support .table.;object .kettle. does not stay where it is put when the initial scene settles: it moves 3\\.[0-9] cm"
+                      "turned_tool|1|the tool frame .link .tool0. with robot.tool. has its z axis 90° from the flange's outward direction .the axis of joint .wrist_3_joint..: rotate the tool frame by -90° about its x axis"
+                      "folded_arm|6|the robot is in self-collision at the initial configuration: robot link .upper_arm_link. penetrates robot link .wrist_2_link. by 7\\.5 cm")
+  string(REPLACE "|" ";" parts "${case}")
+  list(POP_FRONT parts case_name count)
+  add_test(NAME cli.scene_warnings.${case_name}
+           COMMAND ${CMAKE_COMMAND} -DTANDEM=$<TARGET_FILE:tandem>
+                   -DFILE=${CMAKE_CURRENT_SOURCE_DIR}/data/scenarios/scene/${case_name}.yaml
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_scene_warnings/${case_name} -DCOUNT=${count}
+                   "-DWARNINGS=${parts}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_scene_warnings.cmake)
 endforeach()
 add_test(NAME cli.usage_unknown_option COMMAND tandem run --bogus)
 set_tests_properties(cli.usage_unknown_option PROPERTIES PASS_REGULAR_EXPRESSION "unknown option '--bogus'")

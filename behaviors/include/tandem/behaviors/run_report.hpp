@@ -133,6 +133,10 @@ struct RunReport {
   std::map<std::string, SupportSummary> supports;
   std::vector<ExpectationResult> expectations;
   bool expectations_met{true};
+  /// Run-level warnings, one sentence each: what the checks of the initial
+  /// scene found suspicious (`object "cup" rests on nothing: 3.0 cm above
+  /// support "table"`), in the order found.
+  std::vector<std::string> warnings;
 };
 
 }  // namespace tandem::behaviors

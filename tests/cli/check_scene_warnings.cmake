@@ -1,0 +1,40 @@
+# Checks that `tandem run FILE` reports the warnings of its initial scene: on
+# stderr ("tandem: warning: FILE: ...") and in report.json's top-level
+# `warnings` array: each regular expression of WARNINGS (a ;-list) matches one
+# of them, and there are COUNT of them.
+# Inputs: TANDEM (the executable), FILE (the scenario), OUT (a scratch dir),
+# WARNINGS, COUNT.
+file(REMOVE_RECURSE "${OUT}")
+execute_process(COMMAND "${TANDEM}" run "${FILE}" --out "${OUT}" --no-images --no-cache
+                RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 240)
+if(NOT code EQUAL 0 AND NOT code EQUAL 1)
+  message(FATAL_ERROR "expected a run (exit 0 or 1), got '${code}'\nstdout: ${out}\nstderr: ${err}")
+endif()
+if(NOT EXISTS "${OUT}/report.json")
+  message(FATAL_ERROR "no report.json in ${OUT}\nstdout: ${out}\nstderr: ${err}")
+endif()
+file(READ "${OUT}/report.json" report)
+string(JSON count LENGTH "${report}" warnings)
+if(DEFINED COUNT AND NOT count EQUAL COUNT)
+  message(FATAL_ERROR "expected ${COUNT} warnings in report.json, got ${count}:\n${report}")
+endif()
+get_filename_component(name "${FILE}" NAME)
+foreach(pattern IN LISTS WARNINGS)
+  set(found "")
+  if(count GREATER 0)
+    math(EXPR last "${count} - 1")
+    foreach(index RANGE ${last})
+      string(JSON warning GET "${report}" warnings ${index})
+      if(warning MATCHES "${pattern}")
+        set(found "${warning}")
+      endif()
+    endforeach()
+  endif()
+  if(found STREQUAL "")
+    message(FATAL_ERROR "no warning in report.json matches '${pattern}':\n${report}")
+  endif()
+  if(NOT err MATCHES "tandem: warning: [^\n]*${name}: [^\n]*${pattern}")
+    message(FATAL_ERROR "stderr does not give warning '${pattern}' with the file ${name}:\n${err}")
+  endif()
+  message(STATUS "ok: ${found}")
+endforeach()
