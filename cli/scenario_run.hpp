@@ -40,9 +40,11 @@ struct RunSettings {
 
 /// Runs `scenario`'s sequence (from session.resume) on settings.target and
 /// writes settings.out_dir/report.json (behaviors::writeReport). The
-/// sequencer validates every step before anything moves. Throws
-/// twin::InputError for a bad step parameter or an output directory that
-/// cannot be created, behaviors::JournalError for a journal that cannot be
+/// sequencer validates every step, then the initial scene is checked
+/// (twin::checkScene: its warnings go to stderr and RunReport::warnings),
+/// before anything moves or is written. Throws twin::InputError for a bad
+/// step parameter, bodies of the initial scene that interpenetrate, or an
+/// output directory that cannot be created, behaviors::JournalError for a journal that cannot be
 /// written, UsageError for a bad target.
 [[nodiscard]] behaviors::RunReport runScenario(const twin::Scenario& scenario, const std::string& scenario_path,
                                                const RunSettings& settings, JournalSession& session);

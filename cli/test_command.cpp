@@ -3,8 +3,8 @@
 // top-level `sequence:` in a directory, sorted, not recursive) run on the
 // twin and checked against its expectations, with a summary table.
 //
-// A scenario file that does not load (or whose steps do not validate) is bad
-// input: its one-line message goes to stderr, the other scenarios still run,
+// A scenario file that does not load (or whose steps do not validate, or
+// whose initial scene has interpenetrating bodies) is bad input: its one-line message goes to stderr, the other scenarios still run,
 // and the command exits 2; otherwise it exits 1 when any scenario failed.
 #include "arguments.hpp"
 #include "commands.hpp"

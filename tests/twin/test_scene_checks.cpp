@@ -161,6 +161,15 @@ TEST(SceneChecks, ObjectAboveTheTableRestsOnNothingAndFallsWhenTheSceneSettles) 
   EXPECT_NEAR(fell.front().value, 0.03, 0.005);
 }
 
+TEST(SceneChecks, ObjectInTheAirBesideTheTableRestsOnNothingAboveTheFloor) {
+  const auto floating =
+      ofKind(check(cubeAt({0.45, 0.9, 0.30})).warnings, SceneIssueKind::rests_on_nothing);  // table ends at y = 0.6
+  ASSERT_EQ(floating.size(), 1u);
+  EXPECT_EQ(floating.front().body_b, "floor");
+  EXPECT_NEAR(floating.front().value, 0.30 - 0.5 * kCubeSize, 0.001);
+  EXPECT_EQ(floating.front().message, "object \"cube\" rests on nothing: 27.5 cm above the floor");
+}
+
 TEST(SceneChecks, ObjectStackedOnAnotherRests) {
   Scene scene = tableScene();
   scene.objects.push_back(

@@ -148,6 +148,9 @@ void checkResting(const World& world, const SceneCheckOptions& options, SceneChe
     issue.body_a = self;
     issue.body_b = below.hit() ? below.body : "floor";
     issue.value = world.objectBottomZ(obj.name) - (below.hit() ? below.point.z() : 0.0);
+    // A body under the centre of mass that reaches above the lowest point
+    // (the object beside a step): its surface distance instead.
+    if (below.hit() && issue.value <= options.rest_gap_tolerance) issue.value = world.distance(self, below.body, 1.0);
     issue.message =
         describeBody(self) + " rests on nothing: " + centimetres(issue.value) + " above " + describeBody(issue.body_b);
     report.warnings.push_back(std::move(issue));

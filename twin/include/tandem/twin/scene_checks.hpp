@@ -4,8 +4,9 @@
 // grasp "in collision", a placement that "did not settle").
 //
 // Errors (the scene cannot be right): an object or a support interpenetrating
-// another body, or the robot at its initial configuration interpenetrating
-// anything but itself. Warnings (the scene is suspicious): an object resting
+// another body (but a seated person's lap, which goes under a table:
+// scene_checks_people.cpp), or the robot at its initial configuration
+// interpenetrating anything but itself. Warnings (the scene is suspicious): an object resting
 // on nothing, an object that does not come to rest when the scene settles,
 // the robot in self-collision, a tool frame whose z axis does not point out
 // of the flange.
