@@ -218,6 +218,7 @@ struct RobotCollisionQuery::Impl {
 
   bool partsCollide(const QueryPart& a, const QueryPart& b) {
     if (!TestAabbAgainstAabb2(a.lo, a.hi, b.lo, b.hi)) return false;
+    if (!orientedBoxesOverlap(a, b)) return false;
     if (a.proxy != nullptr || b.proxy != nullptr) {
       const btConvexShape* pa = a.proxy != nullptr ? a.proxy : a.shape;
       const btConvexShape* pb = b.proxy != nullptr ? b.proxy : b.shape;

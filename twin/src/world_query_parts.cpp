@@ -88,6 +88,10 @@ void placeParts(QueryBody& b, const btTransform& X_W_body, double grow) {
     QueryPart& p = b.parts[k];
     p.X_W_part = X_W_body * p.X_body_part;
     p.shape->getAabb(p.X_W_part, p.lo, p.hi);
+    btVector3 local_lo, local_hi;
+    p.shape->getAabb(btTransform::getIdentity(), local_lo, local_hi);
+    p.box_centre = 0.5 * (local_lo + local_hi);
+    p.box_half = 0.5 * (local_hi - local_lo) + g;
     p.lo -= g;
     p.hi += g;
     if (k == 0) {
@@ -98,6 +102,44 @@ void placeParts(QueryBody& b, const btTransform& X_W_body, double grow) {
       b.hi.setMax(p.hi);
     }
   }
+}
+
+bool orientedBoxesOverlap(const QueryPart& a, const QueryPart& b) {
+  // Gottschalk's OBB test: a's axes A_i, b's axes B_j, R = A^T B, t = the
+  // centre offset in a's frame; the boxes are apart when some axis of
+  // {A_i, B_j, A_i × B_j} separates their projections.
+  const btMatrix3x3& Ra = a.X_W_part.getBasis();
+  const btMatrix3x3& Rb = b.X_W_part.getBasis();
+  const btVector3 ca = a.X_W_part * a.box_centre;
+  const btVector3 cb = b.X_W_part * b.box_centre;
+  const btMatrix3x3 R = Ra.transposeTimes(Rb);
+  const btVector3 t = Ra.transpose() * (cb - ca);
+  const btVector3& ea = a.box_half;
+  const btVector3& eb = b.box_half;
+  constexpr btScalar kEps = 1e-9;  // keeps near-parallel edge axes from false separations
+  btScalar absR[3][3];
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) absR[i][j] = std::abs(R[i][j]) + kEps;
+  }
+  for (int i = 0; i < 3; ++i) {
+    const btScalar rb = eb[0] * absR[i][0] + eb[1] * absR[i][1] + eb[2] * absR[i][2];
+    if (std::abs(t[i]) > ea[i] + rb) return false;
+  }
+  for (int j = 0; j < 3; ++j) {
+    const btScalar ra = ea[0] * absR[0][j] + ea[1] * absR[1][j] + ea[2] * absR[2][j];
+    const btScalar tj = t[0] * R[0][j] + t[1] * R[1][j] + t[2] * R[2][j];
+    if (std::abs(tj) > ra + eb[j]) return false;
+  }
+  for (int i = 0; i < 3; ++i) {
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      const btScalar ra = ea[i1] * absR[i2][j] + ea[i2] * absR[i1][j];
+      const btScalar rb = eb[j1] * absR[i][j2] + eb[j2] * absR[i][j1];
+      if (std::abs(t[i2] * R[i1][j] - t[i1] * R[i2][j]) > ra + rb) return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace tandem::twin

@@ -22,7 +22,11 @@ struct QueryPart {
   btTransform X_body_part{btTransform::getIdentity()};  ///< constant, in the body's Bullet frame
   btTransform X_W_part{btTransform::getIdentity()};     ///< current
   btVector3 lo{0, 0, 0}, hi{0, 0, 0};                   ///< current world box, grown by the margin
-  std::size_t id{0};                                    ///< index of the part over all bodies
+  /// The shape's own box in the part frame (margins included), grown by
+  /// the margin: an oriented box in the world that is much tighter than
+  /// lo/hi for a long link turned 45°.
+  btVector3 box_centre{0, 0, 0}, box_half{0, 0, 0};
+  std::size_t id{0};  ///< index of the part over all bodies
 };
 
 /// A body seen by the query: its parts and, for moving bodies, where its
@@ -48,5 +52,10 @@ void collectParts(const btCollisionShape* shape, std::vector<QueryPart>& parts);
 /// Places `b`'s parts with its Bullet frame at X_W_body and sets every part's
 /// world box and the body's, grown by `grow` (m) on every side.
 void placeParts(QueryBody& b, const btTransform& X_W_body, double grow);
+
+/// Whether the oriented boxes of two placed parts overlap (the separating
+/// axis test over their 15 candidate axes). A cheap exact cull between the
+/// world-box test and GJK: parts whose boxes are apart cannot collide.
+[[nodiscard]] bool orientedBoxesOverlap(const QueryPart& a, const QueryPart& b);
 
 }  // namespace tandem::twin
