@@ -45,6 +45,7 @@ tandem_add_test_suite(tandem_twin_tests
   twin/test_urdf_loader.cpp
   twin/test_world_attach.cpp
   twin/test_world_collision_query.cpp
+  twin/test_world_collision_query_clutter.cpp
   twin/test_world_contacts.cpp
   twin/test_world_draw_list.cpp
   twin/test_world_rays.cpp
