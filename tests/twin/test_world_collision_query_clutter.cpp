@@ -1,7 +1,8 @@
 // RobotCollisionQuery on a cluttered table (tandem_test/clutter_scene.hpp,
 // 40 objects): its culls (world boxes, oriented boxes, the pair that
 // collided last tried first) must not change an answer, at a margin of 0,
-// a 5 mm clearance and a 2 mm tolerated penetration. The reference is World::robotContacts on the same state.
+// a 5 mm clearance and a 2 mm tolerated penetration. The reference is
+// World::robotContacts on the same state.
 #include <tandem/twin/world.hpp>
 #include <tandem_test/clutter_scene.hpp>
 #include <tandem_test/scene_fixtures.hpp>

@@ -21,7 +21,9 @@ PlacementCheck verifyPlacementBySettle(const World& world, const std::string& ob
   // move, and checks of different candidates must not see each other.
   const std::unique_ptr<World> copy = world.clone();
   copy->setObjectPose(object, X_W_object);
-  const SettleReport report = copy->settle(options.settle);
+  SettleOptions settle = options.settle;
+  settle.judge = {object};
+  const SettleReport report = copy->settle(settle);
 
   PlacementCheck out;
   out.X_W_settled = copy->objectPose(object);
