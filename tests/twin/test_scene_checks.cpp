@@ -6,6 +6,8 @@
 #include <tandem/twin/world.hpp>
 #include <tandem_test/scene_fixtures.hpp>
 
+#include "scene_check_helpers.hpp"
+
 #include <gtest/gtest.h>
 
 #include <numbers>
@@ -24,20 +26,8 @@ using tandem_test::tableScene;
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kCubeRestZ = kTableTopZ + 0.5 * kCubeSize;  // m, the cube's centre on the table
 
-std::vector<SceneIssue> ofKind(const std::vector<SceneIssue>& issues, SceneIssueKind kind) {
-  std::vector<SceneIssue> out;
-  for (const auto& i : issues) {
-    if (i.kind == kind) out.push_back(i);
-  }
-  return out;
-}
-
-/// Every message, one a line, for a failure's explanation.
-std::string messages(const std::vector<SceneIssue>& issues) {
-  std::string out;
-  for (const auto& i : issues) out += i.message + "\n";
-  return out;
-}
+using scene_check_test::messages;
+using scene_check_test::ofKind;
 
 SceneCheckReport check(const Scene& scene, const SceneCheckOptions& options = {}) {
   const World world(scene);

@@ -7,6 +7,8 @@
 #include <tandem/twin/world.hpp>
 #include <tandem_test/scene_fixtures.hpp>
 
+#include "scene_check_helpers.hpp"
+
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -19,20 +21,8 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-std::vector<SceneIssue> ofKind(const std::vector<SceneIssue>& issues, SceneIssueKind kind) {
-  std::vector<SceneIssue> out;
-  for (const auto& i : issues) {
-    if (i.kind == kind) out.push_back(i);
-  }
-  return out;
-}
-
-/// Every message, one a line, for a failure's explanation.
-std::string messages(const std::vector<SceneIssue>& issues) {
-  std::string out;
-  for (const auto& i : issues) out += i.message + "\n";
-  return out;
-}
+using scene_check_test::messages;
+using scene_check_test::ofKind;
 
 /// The robot of `urdf` alone, its root 50 cm above the floor, at joint values `q`.
 Scene armScene(const std::string& urdf, const std::string& base, const std::string& tip, const JointPositions& q) {
