@@ -85,6 +85,7 @@ target_link_libraries(tandem_planner_motion_tests PRIVATE tandem_test_support_mo
 
 # --- planner/object -----------------------------------------------------------
 tandem_add_planner_test_suite(object
+  planner/object/test_fingertip_grasps.cpp
   planner/object/test_gripper_grasps.cpp
   planner/object/test_human_hand_grasps.cpp
   planner/object/test_knowledge_cache.cpp

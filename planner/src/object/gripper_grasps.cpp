@@ -3,6 +3,7 @@
 // bounding-volume hierarchy.
 #include <tandem/planner/object/gripper_grasps.hpp>
 
+#include "grasp_ranking.hpp"
 #include "mesh_queries.hpp"
 
 #include <algorithm>
@@ -34,8 +35,8 @@ void checkArguments(const twin::TriangleMesh& mesh, const Eigen::Vector3d& com, 
     fail("gripper openings must satisfy 0 <= min_opening <= max_opening, max_opening > 0");
   }
   if (!(g.finger_length > 0.0) || !(g.finger_width > 0.0) || !(g.finger_thickness > 0.0) ||
-      !(g.palm_size.minCoeff() > 0.0)) {
-    fail("finger and palm sizes must be positive");
+      !(g.palm_size.minCoeff() > 0.0) || !(g.pad_length > 0.0)) {
+    fail("finger, pad and palm sizes must be positive");
   }
   if (!(o.friction > 0.0)) fail("friction must be positive");
   if (o.surface_samples < 0 || o.approaches_per_axis < 1 || o.max_grasps < 0) {
@@ -43,6 +44,9 @@ void checkArguments(const twin::TriangleMesh& mesh, const Eigen::Vector3d& com, 
   }
   if (o.clearance < 0.0 || !(o.com_distance_scale > 0.0) || o.antipodal_weight < 0.0 || o.antipodal_weight > 1.0) {
     fail("clearance must be >= 0, com_distance_scale > 0, antipodal_weight in [0, 1]");
+  }
+  if (!(o.fingertip_clearance >= 0.0) || !(o.fingertip_min_depth >= 0.0) || !(o.depth_step > 0.0)) {
+    fail("fingertip_clearance and fingertip_min_depth must be >= 0, depth_step > 0");
   }
 }
 
@@ -94,8 +98,7 @@ std::vector<GripperGrasp> computeGripperGrasps(const twin::TriangleMesh& mesh, c
        detail::sampleAntipodalContacts(bvh, mesh, options.surface_samples, options.friction, options.seed)) {
     if (contact.width < gripper.min_opening || contact.width > max_width) continue;
     const double com_distance = (contact.centre - com).norm();
-    const double score = options.antipodal_weight * contact.quality +
-                         (1.0 - options.antipodal_weight) / (1.0 + com_distance / options.com_distance_scale);
+    const double score = detail::graspScore(contact.quality, com_distance, options);
     for (int k = 0; k < options.approaches_per_axis; ++k) {
       const twin::Pose X = detail::rolledFrame(contact, k, options.approaches_per_axis);
       // Fingers first: they reach around the object and collide far more
@@ -106,20 +109,9 @@ std::vector<GripperGrasp> computeGripperGrasps(const twin::TriangleMesh& mesh, c
     }
   }
 
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const GripperGrasp& l, const GripperGrasp& r) { return l.score > r.score; });
-  // Drop near-duplicates of better grasps. The closing axis is sign-free (the
-  // hand is symmetric), the approach is not.
-  const double cos_dedup = std::cos(options.dedup_angle);
-  std::vector<GripperGrasp> kept;
-  for (const auto& g : candidates) {
-    if (static_cast<int>(kept.size()) >= options.max_grasps) break;
-    const bool duplicate = std::any_of(kept.begin(), kept.end(), [&](const GripperGrasp& k) {
-      return (k.X_object_tool.translation() - g.X_object_tool.translation()).norm() < options.dedup_distance &&
-             std::abs(k.X_object_tool.linear().col(1).dot(g.X_object_tool.linear().col(1))) > cos_dedup &&
-             k.X_object_tool.linear().col(2).dot(g.X_object_tool.linear().col(2)) > cos_dedup;
-    });
-    if (!duplicate) kept.push_back(g);
+  std::vector<GripperGrasp> kept = detail::bestDistinct(std::move(candidates), {}, options);
+  for (auto& g : kept) {
+    g.depth = detail::padContact(bvh, gripper, g.X_object_tool, options.friction, options.depth_step).depth;
   }
   return kept;
 }

@@ -26,6 +26,10 @@ ObjectKnowledge computeObjectKnowledge(const twin::ObjectSpec& object, const Kno
   k.placements = computeStablePlacements(*object.mesh, object.com, params.placements);
   t.placements_ms = msSince(t0);
   t0 = std::chrono::steady_clock::now();
+  k.fingertip_grasps =
+      computeFingertipGrasps(*object.mesh, object.com, k.grasps, k.placements, params.gripper, params.grasps);
+  t.gripper_grasps_ms += msSince(t0);
+  t0 = std::chrono::steady_clock::now();
   k.hand_grasps = computeHumanHandGrasps(*object.mesh, object.com, params.hand, params.hand_grasps);
   t.hand_grasps_ms = msSince(t0);
   t0 = std::chrono::steady_clock::now();

@@ -20,8 +20,9 @@ namespace tandem::planner {
 /// finger_width (x) × finger_thickness (y) × finger_length (z) whose inner
 /// face is at y = ±opening/2 and which spans z ∈ [tcp_to_tip − finger_length,
 /// tcp_to_tip]. The palm is a box of palm_size (x, y, z) centred on the
-/// z axis, its front face at z = tcp_to_tip − finger_length.
-/// Defaults approximate a Franka Emika hand (m).
+/// z axis, its front face at z = tcp_to_tip − finger_length. The pads, the
+/// part of each finger's inner face that grips, run pad_length back from the
+/// fingertips. Defaults approximate a Franka Emika hand (m).
 struct GripperGeometry {
   double max_opening{0.08};                    ///< m, the widest finger gap
   double min_opening{0.005};                   ///< m, objects thinner than this are not graspable
@@ -29,6 +30,7 @@ struct GripperGeometry {
   double finger_width{0.02};                   ///< m, along x_T
   double finger_thickness{0.01};               ///< m, along y_T
   double tcp_to_tip{0.01};                     ///< m, from the TCP forward to the fingertips
+  double pad_length{0.045};                    ///< m, along z_T back from the fingertips (capped at finger_length)
   Eigen::Vector3d palm_size{0.06, 0.2, 0.06};  ///< m, full extents along x_T, y_T, z_T
 };
 
@@ -49,6 +51,15 @@ struct GraspOptions {
   /// dedup_distance (m) of a better one with axes within dedup_angle (rad).
   double dedup_distance{0.004};
   double dedup_angle{0.2};
+  /// Fingertip grasps (computeFingertipGrasps): m, how far above the plane
+  /// of the resting facet the hand's lowest point (usually the fingertips)
+  /// stops, so the fingers clear the support the object stands on.
+  double fingertip_clearance{0.005};
+  /// m: a fingertip grasp needs at least this much pad alongside the object
+  /// on both sides (GripperGrasp::depth); shallower ones are dropped.
+  double fingertip_min_depth{0.01};
+  /// m: the pads are probed for the object every depth_step along z_T.
+  double depth_step{0.002};
 };
 
 struct GripperGrasp {
@@ -57,6 +68,18 @@ struct GripperGrasp {
   double score{0.0};                                 ///< in [0, 1], higher is better
   double com_distance{0.0};                          ///< m, from the TCP to the centre of mass
   double antipodal_quality{0.0};                     ///< in [0, 1]: 1 = both contact normals on the grasp axis
+  /// m: the length of pad (along z_T, from the fingertips back over
+  /// pad_length) that lies alongside the object on both sides, probed on the
+  /// pads' centre line (padContact).
+  double depth{0.0};
+  /// false: a full-depth grasp (the TCP at the contacts, the fingers as deep
+  /// as the object lets them); true: a fingertip grasp, its TCP backed off
+  /// along the approach so the hand clears the support of one resting facet.
+  bool fingertip{false};
+  /// A fingertip grasp's resting facet: its outward unit normal in the object
+  /// frame (it points down, -z, when the object rests on it); zero for a
+  /// full-depth grasp.
+  Eigen::Vector3d support_normal{Eigen::Vector3d::Zero()};
 };
 
 /// Grasps for `mesh` (object frame, m; closed and wound counter-clockwise
@@ -66,6 +89,7 @@ struct GripperGrasp {
 /// so an empty mesh, a point cloud (no triangles) or a flat sheet gives no
 /// grasps, zero-area triangles are never sampled or hit, and an open mesh is
 /// grasped only where both contacts exist (no hull is substituted).
+/// Each grasp's depth is measured; none is a fingertip grasp.
 /// Throws std::invalid_argument on non-positive sizes, counts or friction.
 [[nodiscard]] std::vector<GripperGrasp> computeGripperGrasps(const twin::TriangleMesh& mesh, const Eigen::Vector3d& com,
                                                              const GripperGeometry& gripper,

@@ -15,7 +15,7 @@
 namespace tandem::planner {
 
 /// Bumped whenever the payload layout or what the computation means changes.
-inline constexpr std::uint32_t kKnowledgeCacheFormatVersion = 1;
+inline constexpr std::uint32_t kKnowledgeCacheFormatVersion = 2;  // 2: fingertip grasps, grasp depth
 
 struct KnowledgeCacheOptions {
   /// Where the cache files live; created on first write. Empty disables.

@@ -4,6 +4,7 @@
 // robot's gripper and a human hand), the simultaneous compatible pairs of
 // those, its stable placements on a plane and its orientations in space.
 // Pure data.
+#include <tandem/planner/object/fingertip_grasps.hpp>
 #include <tandem/planner/object/gripper_grasps.hpp>
 #include <tandem/planner/object/human_hand_grasps.hpp>
 #include <tandem/planner/object/simultaneous_grasps.hpp>
@@ -32,7 +33,11 @@ struct KnowledgeParams {
 };
 
 struct ObjectKnowledge {
-  std::vector<GripperGrasp> grasps;         ///< the robot gripper's, best first
+  std::vector<GripperGrasp> grasps;  ///< the robot gripper's full-depth grasps, best first
+  /// The gripper's fingertip grasps (computeFingertipGrasps), best first.
+  /// Tasks that put the object down rank them after every full-depth grasp
+  /// (graspForPick); simultaneous pairs and holds use the full-depth ones.
+  std::vector<GripperGrasp> fingertip_grasps;
   std::vector<StablePlacement> placements;  ///< most stable first
   std::vector<HandGrasp> hand_grasps;       ///< the human hand's, best first
   /// Pairs of indices into `grasps` and `hand_grasps`, best first.
@@ -41,10 +46,22 @@ struct ObjectKnowledge {
   std::vector<Eigen::Quaterniond> space_orientations;
 };
 
+/// The i-th gripper grasp a pick may use, full-depth ones first: i <
+/// grasps.size() indexes grasps, the rest fingertip_grasps. Throws
+/// std::out_of_range past both.
+[[nodiscard]] inline const GripperGrasp& graspForPick(const ObjectKnowledge& k, std::size_t i) {
+  return i < k.grasps.size() ? k.grasps[i] : k.fingertip_grasps.at(i - k.grasps.size());
+}
+
+/// How many grasps graspForPick indexes.
+[[nodiscard]] inline std::size_t pickGraspCount(const ObjectKnowledge& k) {
+  return k.grasps.size() + k.fingertip_grasps.size();
+}
+
 /// Wall-clock time (ms) of each set in computeObjectKnowledge.
 struct KnowledgeTimings {
   double placements_ms{0.0};
-  double gripper_grasps_ms{0.0};
+  double gripper_grasps_ms{0.0};  ///< full-depth and fingertip
   double hand_grasps_ms{0.0};
   double simultaneous_ms{0.0};
   double space_orientations_ms{0.0};
@@ -81,6 +98,7 @@ template <class V, class T>
 requires std::is_same_v<std::remove_const_t<T>, ObjectKnowledge>
 void forEachField(V& v, T& k) {
   v(k.grasps);
+  v(k.fingertip_grasps);
   v(k.placements);
   v(k.hand_grasps);
   v(k.simultaneous);
@@ -96,6 +114,7 @@ void forEachField(V& v, T& g) {
   v(g.finger_width);
   v(g.finger_thickness);
   v(g.tcp_to_tip);
+  v(g.pad_length);
   v(g.palm_size);
 }
 
@@ -112,6 +131,9 @@ void forEachField(V& v, T& o) {
   v(o.com_distance_scale);
   v(o.dedup_distance);
   v(o.dedup_angle);
+  v(o.fingertip_clearance);
+  v(o.fingertip_min_depth);
+  v(o.depth_step);
 }
 
 template <class V, class T>
@@ -130,6 +152,9 @@ void forEachField(V& v, T& g) {
   v(g.score);
   v(g.com_distance);
   v(g.antipodal_quality);
+  v(g.depth);
+  v(g.fingertip);
+  v(g.support_normal);
 }
 
 template <class V, class T>
