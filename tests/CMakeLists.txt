@@ -112,6 +112,7 @@ tandem_add_planner_test_suite(pregrasp
 
 # --- planner/tasks (uses every module) ----------------------------------------
 tandem_add_planner_test_suite(tasks
+  planner/tasks/test_fingertip_pick.cpp
   planner/tasks/test_give.cpp
   planner/tasks/test_plan_failures.cpp
   planner/tasks/test_hide.cpp

@@ -72,13 +72,16 @@ Stage<C> uprightStage(const std::vector<PlacementOrientation>& orientations, dou
   return up;
 }
 
-/// grasps_GL: each parent once per gripper grasp of the object, in
-/// knowledge.grasps order (C::grasp set to the index). `subject` names the
-/// parents for the failure sentence.
+/// grasps_GL: each parent once per gripper grasp of the object, the
+/// full-depth ones (knowledge.grasps) first, then the fingertip ones
+/// (knowledge.fingertip_grasps), each list in its own order (C::grasp set to
+/// the graspForPick index). A fingertip grasp holds the object less deeply,
+/// so it is tried only after every full-depth grasp of the same candidate.
+/// `subject` names the parents for the failure sentence.
 template <class C>
 Stage<C> graspsStage(const ObjectKnowledge& knowledge, const std::string& subject) {
   Stage<C> gl = namedStage<C>("grasps_GL", StageKind::generator);
-  const std::size_t count = knowledge.grasps.size();
+  const std::size_t count = pickGraspCount(knowledge);
   gl.expand = [count](const C& parent, std::size_t) {
     std::vector<C> out(count, parent);
     for (std::size_t k = 0; k < count; ++k) out[k].grasp = static_cast<int>(k);
@@ -108,7 +111,7 @@ inline Rejection clearanceAt(twin::World& world, const std::string& object, cons
 }
 
 /// The expensive motion checks of a pick-and-place, memoized: a pick per
-/// grasp (index into knowledge.grasps), a placement and its return path per
+/// grasp (graspForPick index), a placement and its return path per
 /// candidate key (the task's indices, e.g. orientation, place, grasp). A
 /// placement or return check needs its grasp's pick to have passed, and a
 /// return check its placement (the stages' order guarantees it).
@@ -129,7 +132,7 @@ class PickPlaceChecks {
         m.why = "is beyond max_grasps (" + std::to_string(max_grasps_) + " grasps kept)";
       } else {
         StageReport scratch;
-        m.motion = planPick(motion_, knowledge_.grasps[static_cast<std::size_t>(grasp)], scratch);
+        m.motion = planPick(motion_, graspForPick(knowledge_, static_cast<std::size_t>(grasp)), scratch);
         if (m.motion) {
           ++picked_;
         } else {

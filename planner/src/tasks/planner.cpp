@@ -51,6 +51,7 @@ const char* toString(PlanStatus status) {
 Planner::Planner(const twin::Scene& scene, PlannerOptions options)
     : options_(std::move(options)), chain_(makeChain(scene)) {
   options_.gripper.max_opening = scene.robot.gripper.max_width;
+  options_.gripper.pad_length = scene.robot.gripper.finger_depth;
   model_ = std::make_unique<RobotModel>(*scene.robot.description, scene.robot.arm_base_link, scene.robot.arm_tip_link,
                                         scene.robot.tool_offset);
   if (const PandaClassCheck panda = detectPandaClass(*model_); panda.ok()) {
