@@ -79,7 +79,9 @@ std::vector<GripperGrasp> computeFingertipGrasps(const twin::TriangleMesh& mesh,
       const double below = handDepthAlong(gripper, g.X_object_tool, opening, n) - (plane - options.fingertip_clearance);
       if (!(below > 0.0)) continue;  // the full-depth grasp already clears this support
       const twin::Pose X = g.X_object_tool * Eigen::Translation3d(0.0, 0.0, -below / into);
-      const detail::PadContact pads = detail::padContact(bvh, gripper, X, options.friction, options.depth_step);
+      // The pads close from the opening the full-depth grasp was checked at.
+      const detail::PadContact pads =
+          detail::padContact(bvh, gripper, X, opening, options.friction, options.depth_step);
       if (!pads.on_object || !pads.antipodal || pads.depth < options.fingertip_min_depth) continue;
       if (pads.width < gripper.min_opening || pads.width > max_width) continue;
       // Opened to the new width, a finger may sit lower along n than it did at the old one.
@@ -89,7 +91,7 @@ std::vector<GripperGrasp> computeFingertipGrasps(const twin::TriangleMesh& mesh,
       GripperGrasp f;
       f.X_object_tool = X;
       f.width = pads.width;
-      f.com_distance = (pads.centre - com).norm();
+      f.com_distance = (X.translation() - com).norm();
       f.antipodal_quality = pads.quality;
       f.score = detail::graspScore(pads.quality, f.com_distance, options);
       f.depth = pads.depth;

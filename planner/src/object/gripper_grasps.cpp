@@ -111,7 +111,8 @@ std::vector<GripperGrasp> computeGripperGrasps(const twin::TriangleMesh& mesh, c
 
   std::vector<GripperGrasp> kept = detail::bestDistinct(std::move(candidates), {}, options);
   for (auto& g : kept) {
-    g.depth = detail::padContact(bvh, gripper, g.X_object_tool, options.friction, options.depth_step).depth;
+    const double opening = g.width + options.clearance;
+    g.depth = detail::padContact(bvh, gripper, g.X_object_tool, opening, options.friction, options.depth_step).depth;
   }
   return kept;
 }

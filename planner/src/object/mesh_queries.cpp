@@ -265,20 +265,21 @@ std::vector<AntipodalContact> sampleAntipodalContacts(const TriangleBvh& bvh, co
 }
 
 PadContact padContact(const TriangleBvh& bvh, const GripperGeometry& gripper, const twin::Pose& X_object_tool,
-                      double friction, double depth_step) {
+                      double opening, double friction, double depth_step) {
   const Eigen::Vector3d o = X_object_tool.translation();
   const Eigen::Vector3d y = X_object_tool.linear().col(1);
   const Eigen::Vector3d z = X_object_tool.linear().col(2);
-  const double half = 0.5 * gripper.max_opening;
+  const double half = 0.5 * opening;
   const double pad = std::min(gripper.pad_length, gripper.finger_length);
+  // (1e-9: a pad an exact multiple of depth_step long gets no extra row.)
   const int rows = std::max(1, static_cast<int>(std::ceil(pad / depth_step - 1e-9)));
   const double spacing = pad / rows;
   const double cos_cone = std::cos(std::atan(friction));
   PadContact c;
   // Per pad (0: at +y_T moving −y_T, 1: at −y_T moving +y_T): the nearest
-  // touch over the rows, its point and the surface normal there.
+  // touch over the rows and the surface normal there.
   std::array<double, 2> first{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
-  std::array<Eigen::Vector3d, 2> point, normal;
+  std::array<Eigen::Vector3d, 2> normal;
   int met = 0;
   for (int r = 0; r < rows; ++r) {
     const Eigen::Vector3d p = o + (gripper.tcp_to_tip - (r + 0.5) * spacing) * z;
@@ -293,7 +294,6 @@ PadContact padContact(const TriangleBvh& bvh, const GripperGeometry& gripper, co
       ++sides;
       if (t < first[s]) {
         first[s] = t;
-        point[s] = from + t * dir;
         normal[s] = n;
       }
     }
@@ -303,7 +303,6 @@ PadContact padContact(const TriangleBvh& bvh, const GripperGeometry& gripper, co
   c.on_object = true;
   c.depth = met * spacing;
   c.width = std::max(0.0, 2.0 * half - first[0] - first[1]);
-  c.centre = 0.5 * (point[0] + point[1]);
   // Pad 0 pushes along −y_T, so its touch's outward normal should be +y_T.
   const double worse = std::min(normal[0].dot(y), -normal[1].dot(y));
   c.antipodal = worse >= cos_cone;

@@ -87,20 +87,21 @@ struct AntipodalContact {
                                                                     double friction, std::uint64_t seed);
 
 /// Where the pads of a hand at X_object_tool touch the object when they
-/// close from fully open (gripper.max_opening): rays along ∓y_T from both
-/// open pads' faces, on the pads' centre line (x_T = 0), one row every
-/// `depth_step` (m) over the pad (pad_length back from the fingertips).
+/// close from `opening` (m between the pads): rays along ∓y_T from both open
+/// pads' faces, on the pads' centre line (x_T = 0), one row every
+/// `depth_step` (m) over the pad (pad_length, capped at finger_length, back
+/// from the fingertips).
 struct PadContact {
   bool on_object{false};  ///< some row meets the object from both pads, and no pad starts inside it
   bool antipodal{false};  ///< both first touches lie within the friction cone of ±y_T
   double width{0.0};      ///< m between the two first touches (where the closed pads stop)
   double depth{0.0};      ///< m of pad alongside the object: rows met from both pads × row spacing
   double quality{0.0};    ///< in [0, 1], the worse touch's: 1 = its normal on ±y_T
-  Eigen::Vector3d centre{Eigen::Vector3d::Zero()};  ///< object frame, m: midway between the two first touches
 };
 
 [[nodiscard]] PadContact padContact(const TriangleBvh& bvh, const GripperGeometry& gripper,
-                                    const twin::Pose& X_object_tool, double friction, double depth_step);
+                                    const twin::Pose& X_object_tool, double opening, double friction,
+                                    double depth_step);
 
 /// The k-th of `count` hand frames rolled about the contact's axis: y along
 /// the axis, z the approach, x = y × z, origin at the centre. Rolls start from

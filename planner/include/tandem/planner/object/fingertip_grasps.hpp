@@ -35,8 +35,10 @@ namespace tandem::planner {
 /// the pads still close on it from both sides within the friction cone
 /// (antipodal), the closed width fits the gripper and at least
 /// options.fingertip_min_depth (m) of pad lies alongside the object. Its
-/// width, score, com_distance and antipodal_quality are those of the pads'
-/// new touches; fingertip = true, support_normal = the facet's normal.
+/// width and antipodal_quality are those of the pads' new touches (closing
+/// from the full-depth grasp's opening), com_distance is from its new TCP,
+/// and its score follows from both as for a full-depth grasp; fingertip =
+/// true, support_normal = the facet's normal.
 /// Variants that nearly repeat a full-depth grasp or a better variant
 /// (options.dedup_distance, dedup_angle) are dropped. Deterministic.
 /// Throws std::invalid_argument on bad options (as computeGripperGrasps).
