@@ -22,7 +22,8 @@ namespace tandem::planner {
 /// tcp_to_tip]. The palm is a box of palm_size (x, y, z) centred on the
 /// z axis, its front face at z = tcp_to_tip − finger_length. The pads, the
 /// part of each finger's inner face that grips, run pad_length back from the
-/// fingertips. Defaults approximate a Franka Emika hand (m).
+/// fingertips (the Planner takes it from the scenario's gripper
+/// finger_depth). Defaults approximate a Franka Emika hand (m).
 struct GripperGeometry {
   double max_opening{0.08};                    ///< m, the widest finger gap
   double min_opening{0.005};                   ///< m, objects thinner than this are not graspable
@@ -70,7 +71,7 @@ struct GripperGrasp {
   double antipodal_quality{0.0};                     ///< in [0, 1]: 1 = both contact normals on the grasp axis
   /// m: the length of pad (along z_T, from the fingertips back over
   /// pad_length) that lies alongside the object on both sides, probed on the
-  /// pads' centre line (padContact).
+  /// pads' centre line every GraspOptions::depth_step.
   double depth{0.0};
   /// false: a full-depth grasp (the TCP at the contacts, the fingers as deep
   /// as the object lets them); true: a fingertip grasp, its TCP backed off
