@@ -88,6 +88,7 @@ target_link_libraries(tandem_planner_motion_tests PRIVATE tandem_test_support_mo
 
 # --- planner/object -----------------------------------------------------------
 tandem_add_planner_test_suite(object
+  planner/object/test_fingertip_grasps.cpp
   planner/object/test_gripper_grasps.cpp
   planner/object/test_human_hand_grasps.cpp
   planner/object/test_knowledge_cache.cpp
@@ -114,6 +115,7 @@ tandem_add_planner_test_suite(pregrasp
 
 # --- planner/tasks (uses every module) ----------------------------------------
 tandem_add_planner_test_suite(tasks
+  planner/tasks/test_fingertip_pick.cpp
   planner/tasks/test_give.cpp
   planner/tasks/test_plan_failures.cpp
   planner/tasks/test_hide.cpp
