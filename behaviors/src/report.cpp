@@ -193,6 +193,8 @@ json planJson(const std::optional<planner::PlanStatus>& status, const std::optio
           {"place_pose", pose(p.X_W_place)},
           {"grasp",
            {{"id", p.grasp_index ? json(*p.grasp_index) : json(nullptr)},
+            {"fingertip", p.grasp_fingertip},
+            {"pad_depth_m", optionalNumber(p.grasp_depth)},
             {"center_offset_m", p.grasp_center_offset},
             {"X_object_tool", pose(p.X_object_tool)},
             {"width", p.grasp_width}}},

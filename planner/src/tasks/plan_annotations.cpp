@@ -8,9 +8,14 @@ namespace tandem::planner::detail {
 void annotatePlan(Plan& plan, const twin::ObjectSpec& object, const ObjectKnowledge& knowledge,
                   const twin::HumanSpec* human) {
   plan.grasp_index.reset();
-  for (std::size_t i = 0; i < knowledge.grasps.size(); ++i) {
-    if (knowledge.grasps[i].X_object_tool.matrix() == plan.X_object_tool.matrix()) {
+  plan.grasp_fingertip = false;
+  plan.grasp_depth.reset();
+  for (std::size_t i = 0; i < pickGraspCount(knowledge); ++i) {
+    const GripperGrasp& g = graspForPick(knowledge, i);
+    if (g.X_object_tool.matrix() == plan.X_object_tool.matrix()) {
       plan.grasp_index = i;
+      plan.grasp_fingertip = g.fingertip;
+      plan.grasp_depth = g.depth;
       break;
     }
   }

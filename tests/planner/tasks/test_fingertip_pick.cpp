@@ -129,6 +129,12 @@ TEST_F(FingertipPickTest, ADeepTcpHandTakesATwoCentimetreBoxByItsFingertips) {
     return g.X_object_tool.isApprox(p.X_object_tool, 1e-12);
   });
   ASSERT_NE(it, k.fingertip_grasps.end());
+  // The plan says so: the index past the full-depth grasps, the pad depth.
+  EXPECT_TRUE(p.grasp_fingertip);
+  ASSERT_TRUE(p.grasp_index.has_value());
+  EXPECT_EQ(*p.grasp_index, k.grasps.size() + static_cast<std::size_t>(it - k.fingertip_grasps.begin()));
+  ASSERT_TRUE(p.grasp_depth.has_value());
+  EXPECT_DOUBLE_EQ(*p.grasp_depth, it->depth);
   EXPECT_GE(it->depth, options.grasps.fingertip_min_depth);
   EXPECT_LE(it->depth, kLowBox.z() - options.grasps.fingertip_clearance + options.grasps.depth_step);
   // Its fingertips stay the clearance above the table at the pick (to 1 mm:

@@ -37,10 +37,17 @@ struct Plan {
   /// rad: the object's front (Φ) and top (θ) angles from the human's eye where
   /// the plan leaves it (alignment.hpp); unset without a human.
   std::optional<double> front_angle, top_angle;
-  /// The grasp's index in ObjectKnowledge::grasps (unset when the grasp is not
-  /// one of them), and its centre's distance from the centre of mass (m).
+  /// The grasp's index among the object's pick grasps (graspForPick: the
+  /// full-depth ObjectKnowledge::grasps, then the fingertip_grasps; unset when
+  /// the grasp is not one of them), and its centre's distance from the centre
+  /// of mass (m).
   std::optional<std::size_t> grasp_index;
   double grasp_center_offset{0.0};
+  /// Whether the grasp is a fingertip grasp (the pads only partly around the
+  /// object, the fingertips clear of the support), and its pad depth (m of pad
+  /// alongside the object; unset when the grasp is not one of the object's).
+  bool grasp_fingertip{false};
+  std::optional<double> grasp_depth;
 
   // Lifting capability (Chang & Pollard §IV-B) and pre-grasp rotation.
   /// kg: the payload margin at q_grasp with the object held (how much more
