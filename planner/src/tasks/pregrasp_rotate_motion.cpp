@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <sstream>
 
 namespace tandem::planner::detail {
@@ -106,32 +107,42 @@ MotionPart reachHandle(PregraspContext& ctx, const PivotFrames& f, const twin::P
   return out;
 }
 
+/// One straight-line track as a candidate of `stage`: `track` runs with the
+/// world restored after, timed; a failure is rejected as "<what>: <status>"
+/// and fails the motion with "<failure>: <reason>".
+MotionPart trackedPart(twin::World& world, StageReport& stage, const std::string& what, const std::string& failure,
+                       const std::function<PoseTrackResult()>& track) {
+  const auto t0 = Clock::now();
+  ++stage.in;
+  PoseTrackResult result;
+  {
+    WorldGuard guard(world);
+    result = track();
+  }
+  stage.ms += msSince(t0);
+  if (!result.solved()) {
+    stage.reject(what + ": " + toString(result.status));
+    return failed(false, failure + ": " + result.reason);
+  }
+  ++stage.out;
+  MotionPart out;
+  out.waypoints = std::move(result.waypoints);
+  return out;
+}
+
 /// The lift-off at the grasping posture (the object at X_W_end, the tool at
 /// X_base_end_tool, the arm at q_end), held.
 MotionPart liftOff(PregraspContext& ctx, const PivotFrames& f, const GraspingPosture& target, const twin::Pose& X_W_end,
                    const twin::Pose& X_base_end_tool, const Eigen::VectorXd& q_end, double width, StageReport& stage) {
   ArmChecker& chk = ctx.motion.checker;
-  twin::World& world = chk.world();
-  const auto t0 = Clock::now();
-  ++stage.in;
-  PoseTrackResult lift;
-  {
-    WorldGuard guard(world);
+  return trackedPart(chk.world(), stage, "no lift-off", "no lift-off at the grasping posture", [&]() {
     holdAt(chk, ctx.object.name, X_W_end, target.q, width, f.support);
     const twin::Pose X_up =
         Eigen::Translation3d(0.0, 0.0, ctx.request.pregrasp_rotate.lift_off_height) * X_base_end_tool;
-    lift = trackStraightLine(*ctx.ik, X_base_end_tool, X_up, q_end, validity(chk));
+    PoseTrackResult lift = trackStraightLine(*ctx.ik, X_base_end_tool, X_up, q_end, validity(chk));
     chk.setIgnored({});
-  }
-  stage.ms += msSince(t0);
-  if (!lift.solved()) {
-    stage.reject(std::string("no lift-off: ") + toString(lift.status));
-    return failed(false, "no lift-off at the grasping posture: " + lift.reason);
-  }
-  ++stage.out;
-  MotionPart out;
-  out.waypoints = lift.waypoints;
-  return out;
+    return lift;
+  });
 }
 
 /// Released at the posture: back along the approach from q_end.
@@ -140,29 +151,17 @@ MotionPart retreatFromHandle(PregraspContext& ctx, const twin::Pose& X_W_end, co
   MotionContext& motion = ctx.motion;
   ArmChecker& chk = motion.checker;
   twin::World& world = chk.world();
-  const auto t0 = Clock::now();
-  ++stage.in;
-  PoseTrackResult retreat;
-  {
-    WorldGuard guard(world);
+  return trackedPart(world, stage, "no retreat", "no retreat from the handle", [&]() {
     world.setObjectPose(ctx.object.name, X_W_end);
     chk.setGripperWidth(world.scene().robot.gripper.max_width);
     chk.setIgnored({twin::objectBody(ctx.object.name)});
     chk.setMargin(0.0);
-    retreat = trackStraightLine(*ctx.ik, X_base_end_tool,
-                                X_base_end_tool * Eigen::Translation3d(0.0, 0.0, -motion.params.approach_distance),
-                                q_end, validity(chk));
+    PoseTrackResult retreat = trackStraightLine(
+        *ctx.ik, X_base_end_tool, X_base_end_tool * Eigen::Translation3d(0.0, 0.0, -motion.params.approach_distance),
+        q_end, validity(chk));
     chk.setIgnored({});
-  }
-  stage.ms += msSince(t0);
-  if (!retreat.solved()) {
-    stage.reject(std::string("no retreat: ") + toString(retreat.status));
-    return failed(false, "no retreat from the handle: " + retreat.reason);
-  }
-  ++stage.out;
-  MotionPart out;
-  out.waypoints = retreat.waypoints;
-  return out;
+    return retreat;
+  });
 }
 
 /// The free path from q_retreat back to the plan's start, the object left at X_W_end.
