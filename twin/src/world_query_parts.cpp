@@ -37,6 +37,10 @@ void collectParts(const btCollisionShape* shape, std::vector<QueryPart>& parts) 
   QueryPart p;
   p.shape = convex;
   p.X_body_part.setIdentity();
+  btVector3 lo, hi;
+  convex->getAabb(btTransform::getIdentity(), lo, hi);
+  p.box_centre = 0.5 * (lo + hi);
+  p.box_half_shape = 0.5 * (hi - lo);
   parts.push_back(p);
 }
 
@@ -88,10 +92,7 @@ void placeParts(QueryBody& b, const btTransform& X_W_body, double grow) {
     QueryPart& p = b.parts[k];
     p.X_W_part = X_W_body * p.X_body_part;
     p.shape->getAabb(p.X_W_part, p.lo, p.hi);
-    btVector3 local_lo, local_hi;
-    p.shape->getAabb(btTransform::getIdentity(), local_lo, local_hi);
-    p.box_centre = 0.5 * (local_lo + local_hi);
-    p.box_half = 0.5 * (local_hi - local_lo) + g;
+    p.box_half = p.box_half_shape + g;
     p.lo -= g;
     p.hi += g;
     if (k == 0) {

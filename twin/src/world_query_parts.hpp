@@ -22,10 +22,11 @@ struct QueryPart {
   btTransform X_body_part{btTransform::getIdentity()};  ///< constant, in the body's Bullet frame
   btTransform X_W_part{btTransform::getIdentity()};     ///< current
   btVector3 lo{0, 0, 0}, hi{0, 0, 0};                   ///< current world box, grown by the margin
-  /// The shape's own box in the part frame (margins included), grown by
-  /// the margin: an oriented box in the world that is much tighter than
-  /// lo/hi for a long link turned 45°.
-  btVector3 box_centre{0, 0, 0}, box_half{0, 0, 0};
+  /// The shape's own box in the part frame (margins included; constant, set
+  /// by collectParts) and its half extents grown by the margin (placeParts):
+  /// an oriented box in the world, much tighter than lo/hi for a long link
+  /// turned 45°.
+  btVector3 box_centre{0, 0, 0}, box_half_shape{0, 0, 0}, box_half{0, 0, 0};
   std::size_t id{0};  ///< index of the part over all bodies
 };
 
